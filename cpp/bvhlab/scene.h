@@ -1,0 +1,24 @@
+#pragma once
+// The homework's scene: N equal spheres with uniformly random centres in the unit cube.
+
+#include <cstdint>
+#include <vector>
+
+#include "sphere.h"
+
+namespace bvhlab {
+
+inline constexpr uint64_t kDefaultSeed = 12345;
+
+struct Scene {
+  std::vector<Sphere> spheres;
+  uint64_t seed = kDefaultSeed;
+};
+
+/* r = 0.25 / cbrt(N): the spheres fill a constant fraction of the cube whatever N is. */
+float uniform_radius(uint64_t n);
+
+/* Centres from splitmix64(seed), x then y then z for sphere 0, then sphere 1, and so on. */
+Scene make_uniform_scene(uint64_t n, uint64_t seed = kDefaultSeed);
+
+}  // namespace bvhlab

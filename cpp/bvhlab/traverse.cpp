@@ -1,0 +1,64 @@
+#include "traverse.h"
+
+#include <array>
+#include <tuple>
+
+#include "slab.h"
+#include "traverse_recursive.h"
+
+namespace bvhlab {
+
+namespace {
+
+/* Each traversal kind wraps its template as a plain function of a box test: timed or counted. */
+template <class Slab>
+struct Recursive {
+  static Hit fast(const SceneView& s, const Ray& r) {
+    NoStats none{};
+    return trace_recursive<Slab>(s, r, none);
+  }
+  static Hit counted(const SceneView& s, const Ray& r, TraversalStats& st) {
+    return trace_recursive<Slab>(s, r, st);
+  }
+};
+
+/* The grid: every traversal with every box test. Adding either is one line here. */
+using Slabs = std::tuple<SlabWilliams>;
+
+template <template <class> class Kind, class... S>
+void add_kind(std::vector<Traversal>& out, const char* name, std::tuple<S...>*) {
+  (out.push_back({name, S::kName, &Kind<S>::fast, &Kind<S>::counted}), ...);
+}
+
+const std::vector<Traversal>& registry() {
+  static const std::vector<Traversal> all = [] {
+    std::vector<Traversal> out;
+    add_kind<Recursive>(out, "recursive", static_cast<Slabs*>(nullptr));
+    return out;
+  }();
+  return all;
+}
+
+}  // namespace
+
+std::vector<std::string_view> traversal_names() {
+  std::vector<std::string_view> names;
+  for (const Traversal& t : registry())
+    if (names.empty() || names.back() != t.name) names.push_back(t.name);
+  return names;
+}
+
+std::vector<std::string_view> slab_names() {
+  std::vector<std::string_view> names;
+  for (const Traversal& t : registry())
+    if (t.name == registry().front().name) names.push_back(t.slab);
+  return names;
+}
+
+const Traversal* find_traversal(std::string_view name, std::string_view slab) {
+  for (const Traversal& t : registry())
+    if (t.name == name && t.slab == slab) return &t;
+  return nullptr;
+}
+
+}  // namespace bvhlab

@@ -1,0 +1,57 @@
+#pragma once
+// Traversals of the complete tree, chosen by name with the box test they use. Each is one
+// function template over (box test, counting); traverse.cpp instantiates the grid.
+
+#include <limits>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "hit.h"
+#include "node.h"
+#include "ray.h"
+#include "sphere.h"
+
+namespace bvhlab {
+
+/* What a traversal reads: the tree and the spheres its leaves index. */
+struct SceneView {
+  std::span<const Node> nodes;
+  std::span<const Sphere> spheres;
+};
+
+/* A no-op stand-in for TraversalStats on the timed path; the optimiser removes every use. */
+struct NoStats {
+  uint64_t nodes_visited, box_tests, sphere_tests;
+};
+
+using TraverseFn = Hit (*)(const SceneView&, const Ray&);
+using CountedTraverseFn = Hit (*)(const SceneView&, const Ray&, TraversalStats&);
+
+struct Traversal {
+  std::string name;  /* "<traversal>" */
+  std::string slab;  /* the box test's name */
+  TraverseFn trace;
+  CountedTraverseFn trace_counted;
+};
+
+inline constexpr std::string_view kDefaultTraversal = "recursive";
+inline constexpr std::string_view kDefaultSlab = "williams";
+
+std::vector<std::string_view> traversal_names();
+std::vector<std::string_view> slab_names();
+/* The traversal with this name and box test, or nullptr if either name is unknown. */
+const Traversal* find_traversal(std::string_view name, std::string_view slab = kDefaultSlab);
+
+/* The nearest sphere a leaf holds, tested as the homework does: once a leaf is reached. */
+template <class Stats>
+inline void test_leaf(const SceneView& scene, const Node& leaf, const Ray& ray, Hit& best,
+                      Stats& stats) {
+  ++stats.sphere_tests;
+  const uint32_t prim = leaf.prim();
+  const Hit hit{intersect(scene.spheres[prim], ray, best.t), prim};
+  if (hit.t != std::numeric_limits<float>::infinity() && hit.improves_on(best)) best = hit;
+}
+
+}  // namespace bvhlab

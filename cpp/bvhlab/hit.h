@@ -10,7 +10,8 @@ inline constexpr uint32_t kNoHit = std::numeric_limits<uint32_t>::max();
 
 struct Hit {
   float t = std::numeric_limits<float>::infinity();
-  uint32_t prim = kNoHit;
+  uint32_t prim = kNoHit;  /* the sphere's index in the scene */
+  uint32_t leaf = kNoHit;  /* the leaf that holds it */
 
   /* Nearest first; an exact tie in t goes to the lower primitive index. */
   bool improves_on(const Hit& best) const {

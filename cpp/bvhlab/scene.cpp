@@ -9,7 +9,7 @@ namespace bvhlab {
 float uniform_radius(uint64_t n) { return 0.25f / std::cbrt(float(n)); }
 
 Scene make_uniform_scene(uint64_t n, uint64_t seed) {
-  Scene scene{std::vector<Sphere>(n), seed};
+  Scene scene{Buffer<Sphere>(n), seed};
   SplitMix64 rng(seed);
   const float r = uniform_radius(n);
   for (Sphere& s : scene.spheres) {

@@ -2,8 +2,8 @@
 // The homework's scene: N equal spheres with uniformly random centres in the unit cube.
 
 #include <cstdint>
-#include <vector>
 
+#include "buffer.h"
 #include "sphere.h"
 
 namespace bvhlab {
@@ -11,7 +11,7 @@ namespace bvhlab {
 inline constexpr uint64_t kDefaultSeed = 12345;
 
 struct Scene {
-  std::vector<Sphere> spheres;
+  Buffer<Sphere> spheres;
   uint64_t seed = kDefaultSeed;
 };
 

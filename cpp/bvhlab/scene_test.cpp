@@ -42,7 +42,9 @@ TEST_P(KnownAnswers, HomeworkTreeReproducesTheImage) {
   std::vector<Aabb> boxes;
   for (const Sphere& s : scene.spheres) boxes.push_back(bounds(s));
   const CompleteTree tree = build_tree(*find_builder("homework"), boxes);
-  const Frame frame = trace_frame({tree.nodes, scene.spheres}, Camera{}, *find_traversal("recursive"));
+  const Buffer<Sphere> leaf_spheres = spheres_in_leaf_order(tree.nodes, scene.spheres);
+  const Frame frame =
+      trace_frame({tree.nodes, leaf_spheres}, Camera{}, *find_traversal("recursive"));
   EXPECT_EQ(checksum(frame.hits), GetParam().checksum);
   EXPECT_EQ(hit_pixels(frame.hits), GetParam().hit_pixels);
 }

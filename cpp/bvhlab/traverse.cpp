@@ -41,6 +41,12 @@ const std::vector<Traversal>& registry() {
 
 }  // namespace
 
+Buffer<Sphere> spheres_in_leaf_order(std::span<const Node> nodes, std::span<const Sphere> spheres) {
+  Buffer<Sphere> ordered(nodes.size());
+  for (std::size_t i = 0; i < nodes.size(); ++i) ordered[i] = spheres[nodes[i].prim()];
+  return ordered;
+}
+
 std::vector<std::string_view> traversal_names() {
   std::vector<std::string_view> names;
   for (const Traversal& t : registry())

@@ -15,15 +15,25 @@
 
 namespace bvhlab {
 
-/* What a traversal reads: the tree and the spheres its leaves index. */
+/* What a traversal reads: the tree, and leaf i's sphere at leaf_spheres[i], so that neighbouring
+   leaves share cache lines (see spheres_in_leaf_order). Hits name the sphere's index in the
+   scene. */
 struct SceneView {
   std::span<const Node> nodes;
-  std::span<const Sphere> spheres;
+  std::span<const Sphere> leaf_spheres;
 };
 
-/* A no-op stand-in for TraversalStats on the timed path; the optimiser removes every use. */
+/* The spheres gathered so that leaf i's is at i. (Permuting in place would save the copy, but
+   following the permutation's cycles is a chain of dependent cache misses: 8 times slower at
+   10^7 spheres.) */
+Buffer<Sphere> spheres_in_leaf_order(std::span<const Node> nodes, std::span<const Sphere> spheres);
+
+/* A stand-in for TraversalStats on the timed path: its counters count nothing. */
 struct NoStats {
-  uint64_t nodes_visited, box_tests, sphere_tests;
+  struct Nothing {
+    constexpr Nothing& operator++() { return *this; }
+  };
+  Nothing nodes_visited, box_tests, sphere_tests;
 };
 
 using TraverseFn = Hit (*)(const SceneView&, const Ray&);
@@ -46,11 +56,10 @@ const Traversal* find_traversal(std::string_view name, std::string_view slab = k
 
 /* The nearest sphere a leaf holds, tested as the homework does: once a leaf is reached. */
 template <class Stats>
-inline void test_leaf(const SceneView& scene, const Node& leaf, const Ray& ray, Hit& best,
+inline void test_leaf(const SceneView& scene, uint32_t leaf, const Ray& ray, Hit& best,
                       Stats& stats) {
   ++stats.sphere_tests;
-  const uint32_t prim = leaf.prim();
-  const Hit hit{intersect(scene.spheres[prim], ray, best.t), prim};
+  const Hit hit{intersect(scene.leaf_spheres[leaf], ray, best.t), scene.nodes[leaf].prim(), leaf};
   if (hit.t != std::numeric_limits<float>::infinity() && hit.improves_on(best)) best = hit;
 }
 

@@ -1,0 +1,43 @@
+# bvhlab: `make test` and `make report` are the whole setup; `make help` lists the rest.
+SHELL := /bin/bash
+PYTHON := /usr/bin/python3
+RELEASE := build/release
+SANITIZE := build/sanitize
+RENDER := $(RELEASE)/bin/bvhlab-render
+
+.PHONY: help deps build build-sanitize test test-cpp test-sanitize report images clean
+
+help: ## list the targets
+	@awk -F ':.*## ' '/^[a-z-]+:.*## / {printf "  %-16s %s\n", $$1, $$2}' $(MAKEFILE_LIST)
+
+deps: ## install missing Debian packages (as root), or print the command
+	@scripts/deps.sh
+
+build: deps ## configure and build the release preset
+	@cmake --preset release >/dev/null
+	@cmake --build --preset release
+
+build-sanitize: deps ## configure and build the ASan+UBSan preset
+	@cmake --preset sanitize >/dev/null
+	@cmake --build --preset sanitize
+
+test-cpp: build ## GoogleTest suite, release preset
+	ctest --preset release
+
+test-sanitize: build-sanitize ## GoogleTest suite under ASan and UBSan
+	ctest --preset sanitize
+
+test: test-cpp test-sanitize ## every test: C++ (release and sanitizers)
+
+images: build ## renders and heatmaps at a few N
+	@mkdir -p reports/images
+	@for n in 10 1000 100000; do \
+	  $(RENDER) --spheres $$n --out reports/images/render-$$n.png \
+	    --heatmap reports/images/heatmap-$$n.png > /dev/null || exit 1; \
+	done
+	@echo "images: reports/images/"
+
+report: images ## regenerate the report (for now: the images)
+
+clean: ## remove build outputs
+	rm -rf build

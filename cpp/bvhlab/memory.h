@@ -1,0 +1,22 @@
+#pragma once
+// What a run costs in memory: an estimate checked before allocating, and the peak measured after.
+
+#include <cstdint>
+#include <optional>
+
+namespace bvhlab {
+
+/* Bytes that tracing n spheres at width x height needs: spheres, tree slots and the frame. */
+uint64_t estimate_render_bytes(uint64_t n, int width, int height, bool counted);
+
+/* MemAvailable from /proc/meminfo, if readable. */
+std::optional<uint64_t> available_memory_bytes();
+
+/* The process's peak resident set (VmHWM), if readable. */
+std::optional<uint64_t> peak_rss_bytes();
+
+/* The process's resident set now (VmRSS): taken at start, it is what the shared libraries
+   cost before any work (about 120 MiB with OpenImageIO's dependencies). */
+std::optional<uint64_t> current_rss_bytes();
+
+}  // namespace bvhlab

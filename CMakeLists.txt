@@ -18,3 +18,4 @@ add_compile_options(-Wall -Wextra)
 
 enable_testing()
 add_subdirectory(cpp)
+add_subdirectory(experiments)

@@ -23,3 +23,5 @@ gtest_discover_tests(bvhlab_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(bvhlab-render tools/bvhlab_render.cpp tools/options.cpp)
 target_link_libraries(bvhlab-render PRIVATE bvhlab_image)
+
+add_subdirectory(bench)

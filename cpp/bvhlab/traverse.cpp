@@ -41,9 +41,14 @@ const std::vector<Traversal>& registry() {
 
 }  // namespace
 
+void gather_leaf_spheres(std::span<const Node> nodes, std::span<const Sphere> spheres,
+                         std::span<Sphere> out) {
+  for (std::size_t i = 0; i < nodes.size(); ++i) out[i] = spheres[nodes[i].prim()];
+}
+
 Buffer<Sphere> spheres_in_leaf_order(std::span<const Node> nodes, std::span<const Sphere> spheres) {
   Buffer<Sphere> ordered(nodes.size());
-  for (std::size_t i = 0; i < nodes.size(); ++i) ordered[i] = spheres[nodes[i].prim()];
+  gather_leaf_spheres(nodes, spheres, ordered);
   return ordered;
 }
 

@@ -27,6 +27,9 @@ struct SceneView {
    following the permutation's cycles is a chain of dependent cache misses: 8 times slower at
    10^7 spheres.) */
 Buffer<Sphere> spheres_in_leaf_order(std::span<const Node> nodes, std::span<const Sphere> spheres);
+/* The same into `out` (one per node). */
+void gather_leaf_spheres(std::span<const Node> nodes, std::span<const Sphere> spheres,
+                         std::span<Sphere> out);
 
 /* A stand-in for TraversalStats on the timed path: its counters count nothing. */
 struct NoStats {

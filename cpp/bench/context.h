@@ -1,0 +1,19 @@
+#pragma once
+// The context every results file carries, so that no number is read without knowing where it
+// came from: commit, compiler and flags, CPU, scene rule, seed, image size, experiment.
+
+#include <string>
+#include <string_view>
+
+namespace bvhlab::bench {
+
+/* Adds the context keys to Google Benchmark's JSON "context" object. */
+void add_context(std::string_view experiment);
+
+/* The source tree's commit ("<sha>" or "<sha>-dirty"), or "unknown" where git cannot tell. */
+std::string git_commit();
+
+/* The "model name" of /proc/cpuinfo. */
+std::string cpu_model();
+
+}  // namespace bvhlab::bench

@@ -1,0 +1,88 @@
+#include "prepared.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <memory>
+
+#include "args.h"
+#include "bvhlab/reference.h"
+#include "bvhlab/rng.h"
+
+namespace bvhlab::bench {
+
+const Scene& scene_of(uint64_t n) {
+  static std::map<uint64_t, std::unique_ptr<Scene>> scenes;
+  auto& slot = scenes[n];
+  if (!slot) slot = std::make_unique<Scene>(make_uniform_scene(n));
+  return *slot;
+}
+
+void fill_slots(const Scene& scene, std::span<Node> slots) {
+  for (std::size_t i = 0; i < scene.spheres.size(); ++i)
+    slots[i] = {bounds(scene.spheres[i]), uint32_t(i)};
+}
+
+Prepared prepare(uint64_t n, std::string_view builder, const BuildConfig& config) {
+  const Scene& scene = scene_of(n);
+  Prepared p{Scene{{}, scene.seed}, CompleteTree{Buffer<Node>(n)}, {}};
+  fill_slots(scene, p.tree.nodes);
+  builder_named(builder).build(p.tree.nodes, config);
+  p.leaf_spheres = spheres_in_leaf_order(p.tree.nodes, scene.spheres);
+  return p;
+}
+
+const ReferenceImage& reference_image(uint64_t n) {
+  static std::map<uint64_t, ReferenceImage> images;
+  if (const auto it = images.find(n); it != images.end()) return it->second;
+  const Prepared p = prepare(n, "homework");
+  const Camera camera;
+  const Frame frame = trace_frame(p.view(), camera, traversal_named("recursive"));
+  // Spot-check pixels spread over the image against double-precision brute force: a budget of
+  // about 2*10^8 sphere tests, and never fewer than 16 pixels.
+  const std::size_t pixels = frame.hits.size();
+  const std::size_t samples = std::clamp<std::size_t>(std::size_t(2e8 / double(n)), 16, pixels);
+  const std::span<const Sphere> spheres = scene_of(n).spheres;
+  SplitMix64 rng(n);
+  for (std::size_t s = 0; s < samples; ++s) {
+    const std::size_t i = std::min(pixels - 1, s * pixels / samples + rng.next() % (pixels / samples));
+    const Ray ray = camera.primary_ray(int(i % camera.width), int(i / camera.width));
+    const RefHit ref = brute_force_double(spheres, ray);
+    const uint32_t got = frame.hits[i].prim;
+    if (got != ref.prim && !ill_conditioned(spheres, ray, got, ref.prim)) {
+      std::fprintf(stderr,
+                   "bvhlab bench: the reference image at N=%llu disagrees with double-precision "
+                   "brute force at pixel %zu (sphere %u, brute force %u)\n",
+                   (unsigned long long)n, i, got, ref.prim);
+      std::exit(3);
+    }
+  }
+  return images[n] = {checksum(frame.hits), hit_pixels(frame.hits)};
+}
+
+void require_reference_image(std::string_view variant, uint64_t n, const Frame& frame) {
+  const ReferenceImage& ref = reference_image(n);
+  const uint64_t sum = checksum(frame.hits), hits = hit_pixels(frame.hits);
+  if (sum == ref.checksum && hits == ref.hit_pixels) return;
+  std::fprintf(stderr,
+               "bvhlab bench: %.*s gives another image than the reference at N=%llu (checksum "
+               "%llu, hit pixels %llu; reference %llu, %llu): not timed\n",
+               int(variant.size()), variant.data(), (unsigned long long)n,
+               (unsigned long long)sum, (unsigned long long)hits,
+               (unsigned long long)ref.checksum, (unsigned long long)ref.hit_pixels);
+  std::exit(3);
+}
+
+const BuilderInfo& builder_named(std::string_view name) {
+  if (const BuilderInfo* b = find_builder(name)) return *b;
+  usage_error("unknown builder '" + std::string(name) + "'");
+}
+
+const Traversal& traversal_named(std::string_view name, std::string_view slab) {
+  if (const Traversal* t = find_traversal(name, slab)) return *t;
+  usage_error("unknown traversal '" + std::string(name) + "' with box test '" +
+              std::string(slab) + "'");
+}
+
+}  // namespace bvhlab::bench

@@ -1,0 +1,50 @@
+#pragma once
+// Scenes and trees that several benchmarks share, made once, plus the reference image each
+// variant must reproduce before it may be timed.
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "bvhlab/build.h"
+#include "bvhlab/scene.h"
+#include "bvhlab/trace.h"
+
+namespace bvhlab::bench {
+
+/* A scene, a tree over it and the leaf-ordered spheres the traversals read. */
+struct Prepared {
+  Scene scene;
+  CompleteTree tree;
+  Buffer<Sphere> leaf_spheres;
+
+  SceneView view() const { return {tree.nodes, leaf_spheres}; }
+};
+
+/* The homework's scene of n spheres (default seed), made once per n. */
+const Scene& scene_of(uint64_t n);
+
+/* The boxes of a scene's spheres, in scene order: every builder's input. */
+void fill_slots(const Scene& scene, std::span<Node> slots);
+
+/* Builds `builder` over scene_of(n); not cached. */
+Prepared prepare(uint64_t n, std::string_view builder, const BuildConfig& config = {});
+
+/* The checksum and hit count of the reference image at n: the homework tree, recursive traversal
+   and Williams test, itself checked against double-precision brute force on a sample of pixels.
+   Made once per n. Exits with status 3 if the sample disagrees. */
+struct ReferenceImage {
+  uint64_t checksum;
+  uint64_t hit_pixels;
+};
+const ReferenceImage& reference_image(uint64_t n);
+
+/* Exits with status 3, naming `variant`, unless `frame` is the reference image of n: a variant
+   that gives another image is never timed. */
+void require_reference_image(std::string_view variant, uint64_t n, const Frame& frame);
+
+/* The named builder and traversal, or a usage error naming the unknown one. */
+const BuilderInfo& builder_named(std::string_view name);
+const Traversal& traversal_named(std::string_view name, std::string_view slab = kDefaultSlab);
+
+}  // namespace bvhlab::bench

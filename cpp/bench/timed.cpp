@@ -1,0 +1,101 @@
+#include "timed.h"
+
+#include "args.h"
+#include "harness.h"
+
+namespace bvhlab::bench {
+
+BuildMode build_mode_named(std::string_view name) {
+  for (std::size_t i = 0; i < std::size(kBuildModes); ++i)
+    if (kBuildModes[i] == name) return BuildMode(i);
+  usage_error("unknown build mode '" + std::string(name) + "' (cold, cold4k, warm)");
+}
+
+namespace {
+
+template <template <class> class Buf>
+double build_once(const Scene& scene, const BuilderInfo& builder, const BuildConfig& config) {
+  const std::size_t n = scene.spheres.size();
+  Buf<Node> slots;
+  Buf<Sphere> leaf_spheres;
+  const double seconds = seconds_of([&] {
+    slots.resize(n);
+    leaf_spheres.resize(n);
+    fill_slots(scene, slots);
+    builder.build(slots, config);
+    gather_leaf_spheres(slots, scene.spheres, leaf_spheres);
+  });
+  benchmark::DoNotOptimize(slots.data());
+  benchmark::DoNotOptimize(leaf_spheres.data());
+  benchmark::ClobberMemory();
+  return seconds;  // the buffers are freed here, after the clock stopped
+}
+
+}  // namespace
+
+void time_build(benchmark::State& state, uint64_t n, const BuilderInfo& builder,
+                const BuildConfig& config, BuildMode mode) {
+  const Scene& scene = scene_of(n);
+  Buffer<Node> slots(n);
+  Buffer<Sphere> leaf_spheres(n);
+  for (auto _ : state) {
+    switch (mode) {
+      case BuildMode::cold: state.SetIterationTime(build_once<Buffer>(scene, builder, config)); break;
+      case BuildMode::cold4k:
+        state.SetIterationTime(build_once<SmallPageBuffer>(scene, builder, config));
+        break;
+      case BuildMode::warm:
+        state.SetIterationTime(seconds_of([&] {
+          fill_slots(scene, slots);
+          builder.build(slots, config);
+          gather_leaf_spheres(slots, scene.spheres, leaf_spheres);
+        }));
+        benchmark::DoNotOptimize(slots.data());
+        benchmark::DoNotOptimize(leaf_spheres.data());
+        benchmark::ClobberMemory();
+        break;
+    }
+  }
+  state.counters["n"] = double(n);
+}
+
+void time_trace(benchmark::State& state, const Prepared& prepared, const Traversal& traversal) {
+  const Camera camera;
+  for (auto _ : state) {
+    Frame frame = trace_frame(prepared.view(), camera, traversal);
+    benchmark::DoNotOptimize(frame.hits.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["rays"] = double(camera.width) * camera.height;
+}
+
+TreeCounters tree_counters(const Prepared& prepared, const Traversal& traversal) {
+  FrameCost cost;
+  const Frame frame = trace_frame_counted(prepared.view(), Camera{}, traversal, cost);
+  const double rays = double(frame.hits.size());
+  const uint64_t n = prepared.tree.leaf_count();
+  return {double(2 * n - 1),
+          double(tree_depth(n)),
+          double(prepared.tree.bytes()),
+          double(cost.total.box_tests) / rays,
+          double(cost.total.sphere_tests) / rays,
+          double(cost.total.nodes_visited) / rays};
+}
+
+void set_counters(benchmark::State& state, const TreeCounters& c) {
+  state.counters["nodes"] = c.nodes;
+  state.counters["depth"] = c.depth;
+  state.counters["bytes"] = c.bytes;
+  state.counters["box_tests_per_ray"] = c.box_tests_per_ray;
+  state.counters["sphere_tests_per_ray"] = c.sphere_tests_per_ray;
+  state.counters["nodes_visited_per_ray"] = c.nodes_visited_per_ray;
+}
+
+std::string bench_name(std::string_view base,
+                       std::initializer_list<std::pair<std::string_view, std::string>> fields) {
+  std::string name(base);
+  for (const auto& [key, value] : fields) (((name += '/') += key) += ':') += value;
+  return name;
+}
+
+}  // namespace bvhlab::bench

@@ -1,0 +1,41 @@
+#pragma once
+// The timed bodies the experiments share: a build (cold or warm) and a trace of the image.
+
+#include <benchmark/benchmark.h>
+
+#include <initializer_list>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <utility>
+
+#include "prepared.h"
+
+namespace bvhlab::bench {
+
+/* How a build meets its memory. cold: fresh buffers each time, huge pages (page faults timed);
+   cold4k: the same with 4 KiB pages; warm: buffers reused, no page faults. */
+enum class BuildMode { cold, cold4k, warm };
+inline constexpr std::string_view kBuildModes[] = {"cold", "cold4k", "warm"};
+BuildMode build_mode_named(std::string_view name);
+
+/* Times the preprocessing: the spheres' boxes into the slots, the build, and the gather of the
+   spheres into leaf order. The scene itself is made beforehand, untimed. */
+void time_build(benchmark::State& state, uint64_t n, const BuilderInfo& builder,
+                const BuildConfig& config, BuildMode mode);
+
+/* Times tracing the whole image. */
+void time_trace(benchmark::State& state, const Prepared& prepared, const Traversal& traversal);
+
+/* The tree's shape and its cost per ray, as benchmark counters (measured once, untimed). */
+struct TreeCounters {
+  double nodes, depth, bytes, box_tests_per_ray, sphere_tests_per_ray, nodes_visited_per_ray;
+};
+TreeCounters tree_counters(const Prepared& prepared, const Traversal& traversal);
+void set_counters(benchmark::State& state, const TreeCounters& c);
+
+/* "BM_Base/key:value/key:value": names the analysis parses into columns. */
+std::string bench_name(std::string_view base,
+                       std::initializer_list<std::pair<std::string_view, std::string>> fields);
+
+}  // namespace bvhlab::bench

@@ -4,11 +4,26 @@ PYTHON := /usr/bin/python3
 RELEASE := build/release
 SANITIZE := build/sanitize
 RENDER := $(RELEASE)/bin/bvhlab-render
+BIN := $(RELEASE)/bin
 
-.PHONY: help deps build build-sanitize test test-cpp test-sanitize report images clean
+# PROFILE=full (default) or quick. Quick results and reports live apart, so a quick run never
+# replaces the full measurements the committed report was made from.
+PROFILE ?= full
+HOST := $(shell hostname -s)
+ifeq ($(PROFILE),quick)
+RESULTS := results/$(HOST)/quick
+else ifeq ($(PROFILE),full)
+RESULTS := results/$(HOST)
+else
+$(error PROFILE must be full or quick, not '$(PROFILE)')
+endif
+EXPERIMENTS := $(sort $(basename $(notdir $(wildcard experiments/*.json))))
+RESULT_FILES := $(EXPERIMENTS:%=$(RESULTS)/%.json)
+
+.PHONY: help deps build build-sanitize test test-cpp test-sanitize report images clean bench FORCE
 
 help: ## list the targets
-	@awk -F ':.*## ' '/^[a-z-]+:.*## / {printf "  %-16s %s\n", $$1, $$2}' $(MAKEFILE_LIST)
+	@awk -F ':.*## ' '/^[a-z%-]+:.*## / {printf "  %-16s %s\n", $$1, $$2}' $(MAKEFILE_LIST)
 
 deps: ## install missing Debian packages (as root), or print the command
 	@scripts/deps.sh
@@ -28,6 +43,21 @@ test-sanitize: build-sanitize ## GoogleTest suite under ASan and UBSan
 	ctest --preset sanitize
 
 test: test-cpp test-sanitize ## every test: C++ (release and sanitizers)
+
+bench: $(RESULT_FILES) ## run every experiment not yet run since its binary or file changed
+
+bench-%: build ## run one experiment now (make bench-homework_table)
+	@$(PYTHON) experiments/run.py experiments/$*.json --profile $(PROFILE) --bin $(BIN) --results $(RESULTS)
+
+# A results file is remade when its experiment file or its binary changed. The binary's rule
+# always asks the build, which relinks it only when its sources changed.
+$(RESULTS)/%.json: experiments/%.json $(BIN)/bench_%
+	@$(PYTHON) experiments/run.py $< --profile $(PROFILE) --bin $(BIN) --results $(RESULTS)
+
+$(BIN)/bench_%: FORCE | build
+	@:
+
+FORCE:
 
 images: build ## renders and heatmaps at a few N
 	@mkdir -p reports/images

@@ -3,7 +3,9 @@ add_library(bvhlab STATIC
   bvhlab/atomic_file.cpp
   bvhlab/build.cpp
   bvhlab/build_homework.cpp
+  bvhlab/build_presort.cpp
   bvhlab/memory.cpp
+  bvhlab/quality.cpp
   bvhlab/scene.cpp
   bvhlab/trace.cpp
   bvhlab/traverse.cpp

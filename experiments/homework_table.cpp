@@ -23,10 +23,9 @@ void register_all(ExperimentArgs& args) {
     const TreeCounters counters = tree_counters(*prepared, traversal);
     for (const std::string& mode : modes) {
       const BuildMode m = build_mode_named(mode);
-      benchmark::RegisterBenchmark(
+      add_benchmark(
           bench_name("BM_Build", {{"builder", "homework"}, {"cutoff", "8"}, {"mode", mode},
-                                  {"n", std::to_string(n)}})
-              .c_str(),
+                                  {"n", std::to_string(n)}}),
           [n, &builder, m, counters](benchmark::State& state) {
             time_build(state, n, builder, BuildConfig{}, m);
             set_counters(state, counters);
@@ -34,10 +33,9 @@ void register_all(ExperimentArgs& args) {
           ->UseManualTime()
           ->Unit(benchmark::kMillisecond);
     }
-    benchmark::RegisterBenchmark(
+    add_benchmark(
         bench_name("BM_Trace", {{"builder", "homework"}, {"traversal", "recursive"},
-                                {"slab", "williams"}, {"n", std::to_string(n)}})
-            .c_str(),
+                                {"slab", "williams"}, {"n", std::to_string(n)}}),
         [prepared, &traversal, counters](benchmark::State& state) {
           time_trace(state, *prepared, traversal);
           set_counters(state, counters);

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   cmake ninja-build pkg-config g++ make git time
   libbenchmark-dev libbenchmark-tools libgtest-dev libopenimageio-dev libembree-dev
-  python3-pandas python3-matplotlib python3-pytest python3-scipy
+  python3-pandas python3-matplotlib python3-pytest python3-scipy python3-markdown
 )
 
 missing=()

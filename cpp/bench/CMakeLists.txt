@@ -1,5 +1,5 @@
 # What every experiment binary shares: context, flags, verified scenes and timed bodies.
-add_library(bvhlab_bench STATIC args.cpp context.cpp harness.cpp prepared.cpp timed.cpp)
+add_library(bvhlab_bench STATIC args.cpp context.cpp harness.cpp prepared.cpp progress_reporter.cpp timed.cpp)
 target_include_directories(bvhlab_bench PUBLIC ${PROJECT_SOURCE_DIR}/cpp)
 target_link_libraries(bvhlab_bench PUBLIC bvhlab benchmark::benchmark)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)

@@ -1,21 +1,48 @@
 #include "harness.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 
 #include "context.h"
+#include "progress_reporter.h"
 
 namespace bvhlab::bench {
 
+namespace {
+
+std::size_t registered = 0;
+
+/* --benchmark_repetitions=R from argv, before Google Benchmark consumes it; 1 if absent. */
+std::size_t repetitions_flag(int argc, char** argv) {
+  constexpr std::string_view flag = "--benchmark_repetitions=";
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    if (arg.starts_with(flag)) return std::max(1, std::atoi(arg.substr(flag.size()).data()));
+  }
+  return 1;
+}
+
+}  // namespace
+
 void progress(const std::string& what) { std::fprintf(stderr, "  %s\n", what.c_str()); }
 
+benchmark::internal::Benchmark* add_benchmark(const std::string& name,
+                                              std::function<void(benchmark::State&)> body) {
+  ++registered;
+  return benchmark::RegisterBenchmark(name.c_str(), std::move(body));
+}
+
 int run_experiment(int argc, char** argv, std::string_view experiment, RegisterFn register_all) {
+  const std::size_t repetitions = repetitions_flag(argc, argv);
   benchmark::Initialize(&argc, argv);
   ExperimentArgs args(argc, argv);
   add_context(experiment);
   std::fprintf(stderr, "%.*s: verifying every variant before timing\n", int(experiment.size()),
                experiment.data());
   register_all(args);
-  benchmark::RunSpecifiedBenchmarks();
+  ProgressReporter reporter(registered * repetitions);
+  benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
   return 0;
 }

@@ -5,6 +5,8 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <functional>
+#include <string>
 #include <string_view>
 
 #include "args.h"
@@ -16,6 +18,10 @@ namespace bvhlab::bench {
 using RegisterFn = void (*)(ExperimentArgs& args);
 
 int run_experiment(int argc, char** argv, std::string_view experiment, RegisterFn register_all);
+
+/* Registers one benchmark (counted, for the progress lines). */
+benchmark::internal::Benchmark* add_benchmark(const std::string& name,
+                                              std::function<void(benchmark::State&)> body);
 
 /* Seconds that fn() takes, by the steady clock: for benchmark::State::SetIterationTime. */
 template <class Fn>

@@ -12,6 +12,9 @@ constexpr std::array kBuilders{
                 build_homework},
     BuilderInfo{"nth_element", "std::nth_element partitions; axes cycle", build_nth_element},
     BuilderInfo{"sort", "std::sort of every subarray; axes cycle", build_sort},
+    BuilderInfo{"presort",
+                "each axis sorted once up front, then stable partitions; axes cycle",
+                build_presort},
     BuilderInfo{"longest_axis", "quickselect; each node cut along its box's longest extent",
                 build_longest_axis},
 };

@@ -43,5 +43,10 @@ void build_homework(std::span<Node> slots, const BuildConfig& config);
 void build_nth_element(std::span<Node> slots, const BuildConfig& config);
 void build_sort(std::span<Node> slots, const BuildConfig& config);
 void build_longest_axis(std::span<Node> slots, const BuildConfig& config);
+void build_presort(std::span<Node> slots, const BuildConfig& config);  // build_presort.cpp
+
+/* The last step of a builder that orders the leaves by other means: writes the interior boxes
+   and (cycling) split axes over slots already in leaf order. */
+void write_interior_nodes(std::span<Node> slots);
 
 }  // namespace bvhlab

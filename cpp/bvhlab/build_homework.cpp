@@ -3,31 +3,17 @@
 // "Find the smallest k such that 2^k >= N; partition the objects so that the first 2^(k-1) are in
 // the left portion of the array, according to their smaller x coordinate. Do the same for the two
 // partitions, except use the smaller y coordinate, and repeat this process, cycling through the
-// three coordinates, until the partition sizes reach 1." Ties in the key are broken by primitive
-// index, so every partitioning method selects the same set and builds the same tree.
+// three coordinates, until the partition sizes reach 1." (The key: split_key.h.)
 
 #include <algorithm>
-#include <bit>
 #include <cstdint>
 
 #include "build.h"
+#include "split_key.h"
 
 namespace bvhlab {
 
 namespace {
-
-/* A float's bits as an unsigned integer with the same order (negatives flipped). */
-inline uint32_t ordered_bits(float f) {
-  const uint32_t b = std::bit_cast<uint32_t>(f);
-  return b ^ ((b >> 31) != 0 ? 0xFFFFFFFFu : 0x80000000u);
-}
-
-/* The homework's key, the smaller coordinate of the box on one axis, then the primitive index. */
-template <int Axis>
-struct ByLowerCorner {
-  static uint64_t key(const Node& n) { return uint64_t{ordered_bits(n.box.lo[Axis])} << 32 | n.leaf; }
-  bool operator()(const Node& a, const Node& b) const { return key(a) < key(b); }
-};
 
 /* Each split method puts the k smallest slots (by ByLowerCorner<axis>) first. */
 struct Quickselect {
@@ -41,6 +27,11 @@ struct NthElement {
   static void split(std::span<Node> a, std::size_t k, std::size_t, Less less) {
     std::nth_element(a.begin(), a.begin() + k, a.end(), less);
   }
+};
+/* For slots already in leaf order: only the boxes are left to write. */
+struct NoSplit {
+  template <class Less>
+  static void split(std::span<Node>, std::size_t, std::size_t, Less) {}
 };
 struct FullSort {
   template <class Less>
@@ -103,5 +94,6 @@ void build_sort(std::span<Node> slots, const BuildConfig& config) {
 void build_longest_axis(std::span<Node> slots, const BuildConfig& config) {
   build_complete<Quickselect, true>(slots, config);
 }
+void write_interior_nodes(std::span<Node> slots) { build_complete<NoSplit, false>(slots, {}); }
 
 }  // namespace bvhlab

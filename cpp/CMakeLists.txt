@@ -9,9 +9,11 @@ add_library(bvhlab STATIC
   bvhlab/scene.cpp
   bvhlab/trace.cpp
   bvhlab/traverse.cpp
+  bvhlab/tuned.cpp
 )
 target_include_directories(bvhlab PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bvhlab PUBLIC Threads::Threads)
+target_compile_definitions(bvhlab PRIVATE BVHLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Images need OpenImageIO; the benchmarks do not.
 add_library(bvhlab_image STATIC bvhlab/image.cpp)

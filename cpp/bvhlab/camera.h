@@ -12,6 +12,7 @@ namespace bvhlab {
 struct Camera {
   int width = 512;
   int height = 512;
+  Vec3 eye{0.5f, 0.5f, -1.5f};
   /* tan(20 degrees), computed in double and rounded once. */
   float tan_half = float(std::tan(20.0 * std::numbers::pi / 180.0));
 
@@ -20,7 +21,7 @@ struct Camera {
     const float w = float(width), h = float(height);
     const float px = (2.0f * ((float(x) + 0.5f) / w) - 1.0f) * tan_half * (w / h);
     const float py = (1.0f - 2.0f * ((float(y) + 0.5f) / h)) * tan_half;
-    return Ray{{0.5f, 0.5f, -1.5f}, normalize({px, py, 1.0f})};
+    return Ray{eye, normalize({px, py, 1.0f})};
   }
 };
 

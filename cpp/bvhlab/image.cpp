@@ -4,6 +4,9 @@
 #include <OpenImageIO/imagebufalgo.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <optional>
 #include <vector>
 
 #include "atomic_file.h"
@@ -34,10 +37,9 @@ std::string write_buffer(const std::filesystem::path& path, const OIIO::ImageBuf
   });
 }
 
-}  // namespace
-
-std::string write_render(const std::filesystem::path& path, const Frame& frame,
-                         std::span<const Sphere> leaf_spheres, const Camera& camera) {
+/* The shaded render as an RGB float image. */
+OIIO::ImageBuf shade(const Frame& frame, std::span<const Sphere> leaf_spheres,
+                     const Camera& camera) {
   OIIO::ImageBuf image(OIIO::ImageSpec(frame.width, frame.height, 3, OIIO::TypeDesc::FLOAT));
   for (int y = 0; y < frame.height; ++y) {
     for (int x = 0; x < frame.width; ++x) {
@@ -53,6 +55,71 @@ std::string write_render(const std::filesystem::path& path, const Frame& frame,
       const float pixel[3] = {rgb.x, rgb.y, rgb.z};
       image.setpixel(x, y, pixel);
     }
+  }
+  return image;
+}
+
+/* Where the camera sees point p, in pixels; nullopt behind the eye. */
+std::optional<std::array<float, 2>> project(const Camera& camera, Vec3 p) {
+  const Vec3 d = p - camera.eye;
+  if (d.z <= 1e-3f) return std::nullopt;
+  const float aspect = float(camera.width) / float(camera.height);
+  const float u = d.x / d.z / (camera.tan_half * aspect), v = d.y / d.z / camera.tan_half;
+  return std::array<float, 2>{(u + 1.0f) * 0.5f * float(camera.width) - 0.5f,
+                              (1.0f - v) * 0.5f * float(camera.height) - 0.5f};
+}
+
+void draw_line(OIIO::ImageBuf& image, std::array<float, 2> a, std::array<float, 2> b,
+               const float rgb[3]) {
+  const int steps = int(std::max(std::abs(b[0] - a[0]), std::abs(b[1] - a[1]))) + 1;
+  for (int i = 0; i <= steps; ++i) {
+    const float t = float(i) / float(steps);
+    const int x = int(std::lround(a[0] + t * (b[0] - a[0])));
+    const int y = int(std::lround(a[1] + t * (b[1] - a[1])));
+    if (x >= 0 && y >= 0 && x < image.spec().width && y < image.spec().height)
+      image.setpixel(x, y, rgb);
+  }
+}
+
+void draw_box(OIIO::ImageBuf& image, const Camera& camera, const Aabb& box, const float rgb[3]) {
+  std::optional<std::array<float, 2>> corner[8];
+  for (int c = 0; c < 8; ++c)
+    corner[c] = project(camera, {(c & 1) ? box.hi.x : box.lo.x, (c & 2) ? box.hi.y : box.lo.y,
+                                 (c & 4) ? box.hi.z : box.lo.z});
+  for (int c = 0; c < 8; ++c)
+    for (int bit = 1; bit < 8; bit <<= 1)
+      if ((c & bit) == 0 && corner[c] && corner[c | bit])
+        draw_line(image, *corner[c], *corner[c | bit], rgb);
+}
+
+/* Calls fn(box) for every interior node at `depth` of the subtree over [first, first + n). */
+template <class Fn>
+void for_each_at_depth(std::span<const Node> nodes, uint32_t first, uint32_t n, int depth,
+                       Fn&& fn) {
+  if (n < 2) return;
+  if (depth == 0) return fn(nodes[root_of(first, n)].box);
+  const uint32_t left = left_size(n);
+  for_each_at_depth(nodes, first, left, depth - 1, fn);
+  for_each_at_depth(nodes, first + left, n - left, depth - 1, fn);
+}
+
+}  // namespace
+
+std::string write_render(const std::filesystem::path& path, const Frame& frame,
+                         std::span<const Sphere> leaf_spheres, const Camera& camera) {
+  return write_buffer(path, shade(frame, leaf_spheres, camera));
+}
+
+std::string write_hierarchy(const std::filesystem::path& path, const Frame& frame,
+                            std::span<const Sphere> leaf_spheres, const Camera& camera,
+                            std::span<const Node> nodes, std::span<const int> depths) {
+  OIIO::ImageBuf image = shade(frame, leaf_spheres, camera);
+  OIIO::ImageBufAlgo::mul(image, image, 0.35f);
+  constexpr float palette[4][3] = {{1, 0.85f, 0.2f}, {0.2f, 0.9f, 1}, {1, 0.3f, 0.6f}, {0.5f, 1, 0.4f}};
+  for (std::size_t i = depths.size(); i-- > 0;) {  // the deepest first, so coarse boxes stay on top
+    const float* rgb = palette[i % 4];
+    for_each_at_depth(nodes, 0, uint32_t(nodes.size()), depths[i],
+                      [&](const Aabb& box) { draw_box(image, camera, box, rgb); });
   }
   return write_buffer(path, image);
 }

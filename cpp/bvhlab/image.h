@@ -8,6 +8,7 @@
 #include <string>
 
 #include "camera.h"
+#include "node.h"
 #include "sphere.h"
 #include "trace.h"
 
@@ -23,5 +24,12 @@ std::string write_render(const std::filesystem::path& path, const Frame& frame,
    pixels do not darken the rest. */
 std::string write_heatmap(const std::filesystem::path& path, std::span<const uint32_t> counts,
                           int width, int height, uint32_t scale_max = 0);
+
+/* The homework's "images of the hierarchy": the render, dimmed, with the wireframe boxes of the
+   tree's nodes at the given depths (0 is the root) drawn over it, one colour per depth in
+   the order given (yellow, cyan, pink, green). */
+std::string write_hierarchy(const std::filesystem::path& path, const Frame& frame,
+                            std::span<const Sphere> leaf_spheres, const Camera& camera,
+                            std::span<const Node> nodes, std::span<const int> depths);
 
 }  // namespace bvhlab

@@ -3,10 +3,12 @@
 
 #include <unistd.h>
 
+#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 #include "bvhlab/build.h"
 #include "bvhlab/image.h"
@@ -14,6 +16,7 @@
 #include "bvhlab/memory.h"
 #include "bvhlab/scene.h"
 #include "bvhlab/trace.h"
+#include "bvhlab/tuned.h"
 #include "options.h"
 
 namespace {
@@ -41,6 +44,21 @@ void check_writable(const std::string& option, const std::string& path) {
                           " does not exist or is not writable");
 }
 
+/* "1,3,5" as depths from 0 to 63. */
+std::vector<int> depth_list(const std::string& text) {
+  std::vector<int> depths;
+  std::stringstream items(text);
+  for (std::string item; std::getline(items, item, ',');) {
+    int d = -1;
+    const auto [end, ec] = std::from_chars(item.data(), item.data() + item.size(), d);
+    if (item.empty() || ec != std::errc() || end != item.data() + item.size() || d < 0 || d > 63)
+      throw cli::UsageError("--levels must be depths from 0 to 63 separated by commas, got '" +
+                            text + "'");
+    depths.push_back(d);
+  }
+  return depths;
+}
+
 cli::Options declare_options() {
   cli::Options o;
   o.value("spheres", "1000", "number of spheres N");
@@ -52,12 +70,17 @@ cli::Options declare_options() {
     for (const BuilderInfo& b : builders()) n.push_back(b.name);
     return join(n);
   }());
-  o.value("cutoff", std::to_string(kDefaultCutoff), "insertion-sort breakpoint, 1 to 1024");
+  const auto tuned = tuned_cutoff();
+  o.value("cutoff", std::to_string(tuned ? tuned->cutoff : kDefaultCutoff),
+          "insertion-sort breakpoint, 1 to 1024" +
+              (tuned ? " (tuned: " + tuned->source.string() + ")" : std::string()));
   o.value("traversal", std::string(kDefaultTraversal), "traversal: " + join(traversal_names()));
   o.value("slab", std::string(kDefaultSlab), "box test: " + join(slab_names()));
   o.value("threads", "1", "tracing threads");
   o.value("out", "", "shaded render to write (.png)");
   o.value("heatmap", "", "heatmap of box tests per pixel to write (.png)");
+  o.value("hierarchy", "", "render with the boxes of tree levels drawn over it (.png)");
+  o.value("levels", "1,3,5", "the tree depths --hierarchy draws, 0 the root");
   o.flag("help", "print this help");
   return o;
 }
@@ -83,6 +106,8 @@ int run(int argc, char** argv) {
   const int threads = int(opt.integer("threads", 1, 256));
   check_writable("out", opt.text("out"));
   check_writable("heatmap", opt.text("heatmap"));
+  check_writable("hierarchy", opt.text("hierarchy"));
+  const std::vector<int> levels = depth_list(opt.text("levels"));
 
   const uint64_t needed = estimate_render_bytes(n, camera.width, camera.height, true);
   const auto available = available_memory_bytes();
@@ -115,6 +140,12 @@ int run(int argc, char** argv) {
     if (auto e = write_render(opt.text("out"), frame, leaf_spheres, camera); !e.empty())
       throw cli::UsageError(e);
   }
+  if (!opt.text("hierarchy").empty()) {
+    if (auto e = write_hierarchy(opt.text("hierarchy"), frame, leaf_spheres, camera, tree.nodes,
+                                 levels);
+        !e.empty())
+      throw cli::UsageError(e);
+  }
   if (!opt.text("heatmap").empty()) {
     if (auto e = write_heatmap(opt.text("heatmap"), cost.box_tests, camera.width, camera.height);
         !e.empty())
@@ -126,6 +157,7 @@ int run(int argc, char** argv) {
   JsonObject json;
   json.add("spheres", n).add("seed", seed).add("width", camera.width).add("height", camera.height);
   json.add("builder", builder->name).add("cutoff", uint64_t{config.cutoff});
+  json.add("cutoff_from", opt.given("cutoff") ? "option" : tuned_cutoff() ? "tuned" : "default");
   json.add("traversal", traversal->name).add("slab", traversal->slab).add("threads", threads);
   json.add("build_seconds", build_seconds).add("trace_seconds", trace_seconds);
   json.add("checksum", checksum(frame.hits)).add("hit_pixels", hit_pixels(frame.hits));

@@ -20,7 +20,7 @@ endif
 EXPERIMENTS := $(sort $(basename $(notdir $(wildcard experiments/*.json))))
 RESULT_FILES := $(EXPERIMENTS:%=$(RESULTS)/%.json)
 
-.PHONY: help deps build build-sanitize test test-cpp test-sanitize report images clean bench FORCE
+.PHONY: help deps build build-sanitize test test-cpp test-sanitize test-python report images clean bench FORCE
 
 help: ## list the targets
 	@awk -F ':.*## ' '/^[a-z%-]+:.*## / {printf "  %-16s %s\n", $$1, $$2}' $(MAKEFILE_LIST)
@@ -42,7 +42,11 @@ test-cpp: build ## GoogleTest suite, release preset
 test-sanitize: build-sanitize ## GoogleTest suite under ASan and UBSan
 	ctest --preset sanitize
 
-test: test-cpp test-sanitize ## every test: C++ (release and sanitizers)
+test-python: build ## pytest: experiment files, quick-profile results, analysis
+	@$(MAKE) --no-print-directory bench PROFILE=quick
+	BVHLAB_QUICK_RESULTS=results/$(HOST)/quick $(PYTHON) -m pytest -q experiments $(wildcard analysis)
+
+test: test-cpp test-sanitize test-python ## every test: C++ (release and sanitizers) and Python
 
 bench: $(RESULT_FILES) ## run every experiment not yet run since its binary or file changed
 
@@ -54,7 +58,11 @@ bench-%: build ## run one experiment now (make bench-homework_table)
 $(RESULTS)/%.json: experiments/%.json $(BIN)/bench_%
 	@$(PYTHON) experiments/run.py $< --profile $(PROFILE) --bin $(BIN) --results $(RESULTS)
 
-$(BIN)/bench_%: FORCE | build
+# Whole-process times: the render tool under /usr/bin/time, not a benchmark binary.
+$(RESULTS)/process_times.json: experiments/process_times.json $(RENDER)
+	@$(PYTHON) experiments/run.py $< --profile $(PROFILE) --bin $(BIN) --results $(RESULTS)
+
+$(RENDER) $(BIN)/bench_%: FORCE | build
 	@:
 
 FORCE:

@@ -14,88 +14,11 @@ import json
 import os
 import subprocess
 import sys
-from dataclasses import dataclass
 from pathlib import Path
 
-MIN_REPETITIONS = {"full": 9, "quick": 3}
-
-
-class ExperimentError(Exception):
-    """A problem with an experiment file or run, said in one line."""
-
-
-@dataclass(frozen=True)
-class Profile:
-    repetitions: int
-    min_time: float
-    args: dict[str, list[int | str]]
-
-
-@dataclass(frozen=True)
-class Experiment:
-    name: str
-    binary: str
-    description: str
-    output: str
-    profiles: dict[str, Profile]
-    filter: str
-
-
-def _field(obj: dict, key: str, kind: type | tuple, where: str) -> object:
-    if not isinstance(obj, dict) or key not in obj:
-        raise ExperimentError(f"{where}: missing field '{key}'")
-    value = obj[key]
-    if not isinstance(value, kind) or isinstance(value, bool):
-        names = kind.__name__ if isinstance(kind, type) else " or ".join(k.__name__ for k in kind)
-        raise ExperimentError(f"{where}: field '{key}' must be {names}")
-    return value
-
-
-def _profile(obj: dict, name: str, where: str) -> Profile:
-    p = _field(obj, name, dict, where)
-    at = f"{where}: profiles.{name}"
-    reps = _field(p, "repetitions", int, at)
-    if reps < MIN_REPETITIONS[name]:
-        raise ExperimentError(f"{at}: field 'repetitions' must be at least {MIN_REPETITIONS[name]}")
-    min_time = _field(p, "min_time", (int, float), at)
-    if min_time <= 0:
-        raise ExperimentError(f"{at}: field 'min_time' must be positive")
-    args = _field(p, "args", dict, at)
-    for key, values in args.items():
-        if not isinstance(values, list) or not values or not all(
-            isinstance(v, (int, str)) and not isinstance(v, bool) for v in values
-        ):
-            raise ExperimentError(f"{at}: field 'args.{key}' must be a non-empty list of numbers or names")
-    return Profile(reps, float(min_time), args)
-
-
-def load_experiment(path: Path) -> Experiment:
-    """Reads and checks an experiment file; raises ExperimentError naming the file and field."""
-    where = str(path)
-    try:
-        obj = json.loads(path.read_text())
-    except FileNotFoundError:
-        raise ExperimentError(f"{where}: no such experiment file") from None
-    except json.JSONDecodeError as e:
-        raise ExperimentError(f"{where}: not valid JSON ({e.msg} at line {e.lineno})") from None
-    if not isinstance(obj, dict):
-        raise ExperimentError(f"{where}: must be a JSON object")
-    name = _field(obj, "name", str, where)
-    if name != path.stem:
-        raise ExperimentError(f"{where}: field 'name' is '{name}' but the file is {path.name}")
-    profiles_obj = _field(obj, "profiles", dict, where)
-    profiles = {p: _profile(profiles_obj, p, where) for p in MIN_REPETITIONS}
-    output = _field(obj, "output", str, where)
-    if not output.endswith(".json") or "/" in output:
-        raise ExperimentError(f"{where}: field 'output' must be a file name ending in .json")
-    return Experiment(
-        name=name,
-        binary=_field(obj, "binary", str, where),
-        description=_field(obj, "description", str, where),
-        output=output,
-        profiles=profiles,
-        filter=obj.get("filter", "."),
-    )
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from spec import MIN_REPETITIONS, Experiment, ExperimentError, load_experiment  # noqa: E402
+import process_times  # noqa: E402
 
 
 def command(exp: Experiment, profile: str, binary: Path, out: Path) -> list[str]:
@@ -120,6 +43,11 @@ def check_results(path: Path, exp: Experiment, profile: str) -> None:
         data = json.loads(path.read_text())
     except (OSError, json.JSONDecodeError) as e:
         raise ExperimentError(f"{path}: not a complete JSON results file ({e})") from None
+    if exp.kind == "process":
+        want = exp.profiles[profile].repetitions * len(exp.profiles[profile].args["spheres"])
+        if len(data.get("runs", [])) != want:
+            raise ExperimentError(f"{path}: {len(data.get('runs', []))} runs, not {want}")
+        return
     context = data.get("context", {})
     if context.get("bvhlab_experiment") != exp.name:
         raise ExperimentError(f"{path}: context names experiment {context.get('bvhlab_experiment')!r}")
@@ -141,9 +69,12 @@ def run(exp: Experiment, profile: str, bin_dir: Path, results: Path) -> Path:
     temporary = results / f".{exp.output}.tmp{os.getpid()}"
     print(f"== {exp.name} ({profile}): {exp.description}", flush=True)
     try:
-        status = subprocess.call(command(exp, profile, binary, temporary))
-        if status != 0:
-            raise ExperimentError(f"{exp.binary} failed with exit status {status}; {final} left as it was")
+        if exp.kind == "process":
+            process_times.measure(exp, profile, binary, temporary)
+        else:
+            status = subprocess.call(command(exp, profile, binary, temporary))
+            if status != 0:
+                raise ExperimentError(f"{exp.binary} failed with exit status {status}; {final} left as it was")
         check_results(temporary, exp, profile)
         os.replace(temporary, final)
     finally:

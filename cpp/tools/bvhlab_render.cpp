@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 #include "bvhlab/build.h"
@@ -81,6 +82,7 @@ cli::Options declare_options() {
   o.value("heatmap", "", "heatmap of box tests per pixel to write (.png)");
   o.value("hierarchy", "", "render with the boxes of tree levels drawn over it (.png)");
   o.value("levels", "1,3,5", "the tree depths --hierarchy draws, 0 the root");
+  o.flag("no-counts", "skip the second, counting trace (box tests per ray, heatmap)");
   o.flag("help", "print this help");
   return o;
 }
@@ -131,10 +133,15 @@ int run(int argc, char** argv) {
   const Frame frame = trace_frame(view, camera, *traversal, threads);
   const double trace_seconds = seconds_since(trace_start);
 
+  const bool counts = !opt.given("no-counts");
+  if (!counts && !opt.text("heatmap").empty())
+    throw cli::UsageError("--heatmap needs the counting trace that --no-counts skips");
   FrameCost cost;
-  const Frame counted = trace_frame_counted(view, camera, *traversal, cost, threads);
-  if (checksum(counted.hits) != checksum(frame.hits))
-    throw std::runtime_error("the counted trace disagrees with the timed one");
+  if (counts) {
+    const Frame counted = trace_frame_counted(view, camera, *traversal, cost, threads);
+    if (checksum(counted.hits) != checksum(frame.hits))
+      throw std::runtime_error("the counted trace disagrees with the timed one");
+  }
 
   if (!opt.text("out").empty()) {
     if (auto e = write_render(opt.text("out"), frame, leaf_spheres, camera); !e.empty())
@@ -162,8 +169,9 @@ int run(int argc, char** argv) {
   json.add("build_seconds", build_seconds).add("trace_seconds", trace_seconds);
   json.add("checksum", checksum(frame.hits)).add("hit_pixels", hit_pixels(frame.hits));
   json.add("nodes", 2 * n - 1).add("depth", tree_depth(n));
-  json.add("box_tests_per_ray", double(cost.total.box_tests) / rays);
-  json.add("sphere_tests_per_ray", double(cost.total.sphere_tests) / rays);
+  const double no_count = std::numeric_limits<double>::quiet_NaN();  // written as null
+  json.add("box_tests_per_ray", counts ? double(cost.total.box_tests) / rays : no_count);
+  json.add("sphere_tests_per_ray", counts ? double(cost.total.sphere_tests) / rays : no_count);
   json.add("bytes", uint64_t{tree.bytes()});
   json.add("peak_rss_bytes", peak).add("baseline_rss_bytes", baseline_rss);
   json.add("peak_bytes_per_sphere", double(peak - std::min(peak, baseline_rss)) / double(n));

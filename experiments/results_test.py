@@ -1,0 +1,86 @@
+"""The quick profile's results files, as `make test` just wrote them: complete, with their
+context, names that parse into columns, and every repetition kept."""
+from __future__ import annotations
+
+import json
+import os
+import re
+import subprocess
+import sys
+from collections import Counter
+from pathlib import Path
+
+import pytest
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+from spec import load_experiment  # noqa: E402
+
+RESULTS = os.environ.get("BVHLAB_QUICK_RESULTS")
+EXPERIMENTS = [load_experiment(p) for p in sorted(HERE.glob("*.json"))]
+CONTEXT_KEYS = {"bvhlab_experiment", "bvhlab_profile", "bvhlab_schema", "bvhlab_version",
+                "git_commit", "compiler", "build_type", "cxx_flags", "cpu_model", "seed",
+                "radius_rule", "image", "scene", "camera"}
+FIELD = re.compile(r"^[a-z_]+:[A-Za-z0-9_.]+$")
+COMPARE = Path("/usr/share/benchmark/compare.py")
+
+pytestmark = pytest.mark.skipif(not RESULTS, reason="set BVHLAB_QUICK_RESULTS (make test does)")
+
+
+def results_of(exp) -> dict:
+    path = Path(RESULTS) / exp.output
+    assert path.is_file(), f"{path} was not written"
+    return json.loads(path.read_text())
+
+
+@pytest.mark.parametrize("exp", [e for e in EXPERIMENTS if e.kind == "benchmark"], ids=lambda e: e.name)
+def test_benchmark_results_follow_the_schema(exp) -> None:
+    data = results_of(exp)
+    context = data["context"]
+    assert CONTEXT_KEYS <= context.keys()
+    assert context["bvhlab_experiment"] == exp.name and context["bvhlab_profile"] == "quick"
+    assert context["build_type"] == "Release" and context["git_commit"] != "unknown"
+    runs = [b for b in data["benchmarks"] if b["run_type"] == "iteration"]
+    assert runs
+    for b in runs:
+        base, *fields = b["run_name"].split("/")
+        assert base.startswith("BM_")
+        fields = [f for f in fields if f != "manual_time"]
+        assert fields and all(FIELD.match(f) for f in fields), b["run_name"]
+        if any(f.startswith("n:") for f in fields):
+            assert int(dict(f.split(":") for f in fields)["n"]) >= 1
+    reps = exp.profiles["quick"].repetitions
+    per_name = Counter(b["run_name"] for b in runs)
+    assert set(per_name.values()) == {reps}
+    indices = Counter((b["run_name"], b["repetition_index"]) for b in runs)
+    assert all(v == 1 for v in indices.values())
+    medians = {b["run_name"] for b in data["benchmarks"] if b.get("aggregate_name") == "median"}
+    assert medians == set(per_name)
+
+
+def test_process_times_follow_the_schema() -> None:
+    exp = next(e for e in EXPERIMENTS if e.kind == "process")
+    data = results_of(exp)
+    assert data["kind"] == "process_times" and data["bvhlab_schema"] == "1"
+    sizes = exp.profiles["quick"].args["spheres"]
+    assert Counter(r["n"] for r in data["runs"]) == {n: exp.profiles["quick"].repetitions for n in sizes}
+    assert all(r["wall_seconds"] >= r["build_seconds"] + r["trace_seconds"] for r in data["runs"])
+
+
+@pytest.mark.skipif(not COMPARE.is_file(), reason="needs libbenchmark-tools")
+def test_google_benchmark_compare_reads_our_json(tmp_path: Path) -> None:
+    """compare.py's U-test on two cutoffs in one file, and on two runs of one experiment."""
+    path = Path(RESULTS) / "insertion_cutoff.json"
+    a = "BM_Build/builder:homework/cutoff:4/mode:warm/n:10000"
+    b = "BM_Build/builder:homework/cutoff:8/mode:warm/n:10000"
+    out = subprocess.run(["/usr/bin/python3", str(COMPARE), "-d", str(tmp_path / "f.json"),
+                          "filters", str(path), a, b], capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    assert "U Test" in out.stdout
+    assert json.loads((tmp_path / "f.json").read_text())
+    copy = tmp_path / "again.json"
+    copy.write_text(path.read_text())
+    out = subprocess.run(["/usr/bin/python3", str(COMPARE), "benchmarks", str(path), str(copy)],
+                         capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    assert "OVERALL_GEOMEAN" in out.stdout

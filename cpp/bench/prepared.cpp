@@ -40,9 +40,10 @@ const ReferenceImage& reference_image(uint64_t n) {
   const Camera camera;
   const Frame frame = trace_frame(p.view(), camera, traversal_named("recursive"));
   // Spot-check pixels spread over the image against double-precision brute force: a budget of
-  // about 2*10^8 sphere tests, and never fewer than 16 pixels.
+  // about 3*10^7 sphere tests (a tenth of a second), and never fewer than 16 pixels. The tests
+  // compare whole images with brute force; this guards the reference at sizes they cannot reach.
   const std::size_t pixels = frame.hits.size();
-  const std::size_t samples = std::clamp<std::size_t>(std::size_t(2e8 / double(n)), 16, pixels);
+  const std::size_t samples = std::clamp<std::size_t>(std::size_t(3e7 / double(n)), 16, pixels);
   const std::span<const Sphere> spheres = scene_of(n).spheres;
   SplitMix64 rng(n);
   for (std::size_t s = 0; s < samples; ++s) {

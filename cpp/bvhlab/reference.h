@@ -2,11 +2,13 @@
 // The double-precision reference every traversal and variant is checked against: brute force
 // over all spheres, sharing no code with the float path.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <span>
 
+#include "aabb.h"
 #include "hit.h"
 #include "ray.h"
 #include "sphere.h"
@@ -76,6 +78,28 @@ inline bool ill_conditioned(std::span<const Sphere> spheres, const Ray& ray, uin
   if (a != kNoHit && std::abs(ha.margin) < kGraze) return true;
   if (b != kNoHit && std::abs(hb.margin) < kGraze) return true;
   return a != kNoHit && b != kNoHit && std::abs(ha.t - hb.t) <= kTie * std::abs(hb.t);
+}
+
+/* The closed box's entry within [tmin, tmax] in double, dividing per axis: what every slab test
+   must answer. A zero direction component leaves the interval alone if the origin lies in that
+   slab (its planes included) and misses otherwise. `lo` and `hi` are the final interval, whose
+   gap tells how close to grazing the ray is. */
+struct RefBoxEntry {
+  double entry, lo, hi;
+};
+
+inline RefBoxEntry box_entry_double(const Aabb& box, const Ray& ray, double tmin, double tmax) {
+  for (int a = 0; a < 3; ++a) {
+    const double o = ray.origin[a], d = ray.dir[a], lo = box.lo[a], hi = box.hi[a];
+    if (d == 0.0) {
+      if (o < lo || o > hi) return {kInfD, 1, 0};
+      continue;
+    }
+    const double t0 = (lo - o) / d, t1 = (hi - o) / d;
+    tmin = std::max(tmin, std::min(t0, t1));
+    tmax = std::min(tmax, std::max(t0, t1));
+  }
+  return {tmin <= tmax ? tmin : kInfD, tmin, tmax};
 }
 
 }  // namespace bvhlab

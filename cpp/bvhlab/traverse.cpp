@@ -5,6 +5,7 @@
 
 #include "slab.h"
 #include "traverse_recursive.h"
+#include "traverse_stack.h"
 
 namespace bvhlab {
 
@@ -22,8 +23,33 @@ struct Recursive {
   }
 };
 
+template <bool by_split_sign>
+struct Stack {
+  template <class Slab>
+  struct Kind {
+    static Hit fast(const SceneView& s, const Ray& r) {
+      NoStats none{};
+      return trace_stack<Slab, by_split_sign>(s, r, none);
+    }
+    static Hit counted(const SceneView& s, const Ray& r, TraversalStats& st) {
+      return trace_stack<Slab, by_split_sign>(s, r, st);
+    }
+  };
+};
+
+template <class Slab>
+struct NearestEntry {
+  static Hit fast(const SceneView& s, const Ray& r) {
+    NoStats none{};
+    return trace_nearest_entry<Slab>(s, r, none);
+  }
+  static Hit counted(const SceneView& s, const Ray& r, TraversalStats& st) {
+    return trace_nearest_entry<Slab>(s, r, st);
+  }
+};
+
 /* The grid: every traversal with every box test. Adding either is one line here. */
-using Slabs = std::tuple<SlabWilliams>;
+using Slabs = std::tuple<SlabWilliams, SlabSmits, SlabMinMax, SlabMinMaxRobust, SlabSimd>;
 
 template <template <class> class Kind, class... S>
 void add_kind(std::vector<Traversal>& out, const char* name, std::tuple<S...>*) {
@@ -34,6 +60,9 @@ const std::vector<Traversal>& registry() {
   static const std::vector<Traversal> all = [] {
     std::vector<Traversal> out;
     add_kind<Recursive>(out, "recursive", static_cast<Slabs*>(nullptr));
+    add_kind<Stack<false>::Kind>(out, "stack", static_cast<Slabs*>(nullptr));
+    add_kind<Stack<true>::Kind>(out, "ordered_axis", static_cast<Slabs*>(nullptr));
+    add_kind<NearestEntry>(out, "ordered_entry", static_cast<Slabs*>(nullptr));
     return out;
   }();
   return all;

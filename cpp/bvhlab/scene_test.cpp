@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "build.h"
+#include "rng.h"
 #include "trace.h"
 
 namespace bvhlab {
@@ -22,6 +23,26 @@ TEST(Scene, FirstSphereComesFromSplitMix64) {
   EXPECT_EQ(scene.spheres[0].center.z, 2005591 * 0x1p-24f);
   EXPECT_EQ(scene.spheres.size(), 3u);
   EXPECT_EQ(scene.spheres[2].radius, uniform_radius(3));
+}
+
+TEST(Scene, AnySphereCanBeMadeAlone) {
+  // Against the generator run in sequence, as the scene's definition says.
+  SplitMix64 rng(777);
+  for (uint64_t i = 0; i < 1000; ++i) {
+    const Sphere s = uniform_sphere(0.5f, 777, i);
+    EXPECT_EQ(s.center.x, rng.next_float());
+    EXPECT_EQ(s.center.y, rng.next_float());
+    EXPECT_EQ(s.center.z, rng.next_float());
+    EXPECT_EQ(s.radius, 0.5f);
+  }
+  const Scene scene = make_uniform_scene(1000, 777);
+  for (uint64_t i : {0u, 1u, 2u, 500u, 999u}) {
+    const Sphere s = uniform_sphere(uniform_radius(1000), 777, i);
+    EXPECT_EQ(s.center.x, scene.spheres[i].center.x);
+    EXPECT_EQ(s.center.y, scene.spheres[i].center.y);
+    EXPECT_EQ(s.center.z, scene.spheres[i].center.z);
+    EXPECT_EQ(s.radius, scene.spheres[i].radius);
+  }
 }
 
 struct KnownAnswer {

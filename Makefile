@@ -20,7 +20,7 @@ endif
 EXPERIMENTS := $(sort $(basename $(notdir $(wildcard experiments/*.json))))
 RESULT_FILES := $(EXPERIMENTS:%=$(RESULTS)/%.json)
 
-.PHONY: help deps build build-sanitize test test-cpp test-sanitize test-python report images clean bench FORCE
+.PHONY: help deps build build-sanitize test test-cpp test-sanitize test-python report images tune-cutoff clean bench FORCE
 
 help: ## list the targets
 	@awk -F ':.*## ' '/^[a-z%-]+:.*## / {printf "  %-16s %s\n", $$1, $$2}' $(MAKEFILE_LIST)
@@ -67,15 +67,31 @@ $(RENDER) $(BIN)/bench_%: FORCE | build
 
 FORCE:
 
-images: build ## renders and heatmaps at a few N
-	@mkdir -p reports/images
-	@for n in 10 1000 100000; do \
-	  $(RENDER) --spheres $$n --out reports/images/render-$$n.png \
-	    --heatmap reports/images/heatmap-$$n.png > /dev/null || exit 1; \
-	done
-	@echo "images: reports/images/"
+# Images written by bvhlab's own tool: renders at a few N, the homework's "images of the
+# hierarchy", and heatmaps of box tests per pixel for the homework tree and its variants.
+IMAGES := reports/images
+IMAGE_STAMP := $(IMAGES)/.made
+images: $(IMAGE_STAMP) ## renders, hierarchy images and heatmaps (reports/images/)
 
-report: images ## regenerate the report (for now: the images)
+$(IMAGE_STAMP): $(RENDER) Makefile
+	@mkdir -p $(IMAGES)
+	@echo "images: rendering into $(IMAGES)/"
+	@set -e; for n in 100 10000 1000000; do \
+	  $(RENDER) --spheres $$n --out $(IMAGES)/render-$$n.png > /dev/null; done
+	@set -e; for n in 1000 100000; do \
+	  $(RENDER) --spheres $$n --hierarchy $(IMAGES)/hierarchy-$$n.png --levels 1,3,6 --no-counts > /dev/null; done
+	@set -e; for b in homework longest_axis; do \
+	  $(RENDER) --spheres 100000 --builder $$b --heatmap $(IMAGES)/heatmap-$$b-100000.png > /dev/null; done
+	@touch $@
+
+REPORT_OUT := $(if $(filter quick,$(PROFILE)),reports/quick,reports)
+report: $(REPORT_OUT)/report.md ## measure what changed, then regenerate the report (PROFILE=quick: reports/quick/)
+
+$(REPORT_OUT)/report.md: $(RESULT_FILES) $(IMAGE_STAMP) $(wildcard analysis/*.py) $(wildcard results/*/*.json)
+	$(PYTHON) -m analysis.report --results results --host $(HOST) --profile $(PROFILE) --out $(REPORT_OUT)
+
+tune-cutoff: $(RESULTS)/insertion_cutoff.json ## pick this machine's insertion-sort breakpoint
+	$(PYTHON) -m analysis.tune_cutoff $< --out $(RESULTS)/tuned.json
 
 clean: ## remove build outputs
 	rm -rf build

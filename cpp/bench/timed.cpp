@@ -13,6 +13,14 @@ BuildMode build_mode_named(std::string_view name) {
 
 namespace {
 
+/* The preprocessing every build benchmark times: boxes into slots, build, leaf-ordered spheres. */
+void preprocess(const Scene& scene, const BuilderInfo& builder, const BuildConfig& config,
+                std::span<Node> slots, std::span<Sphere> leaf_spheres) {
+  fill_slots(scene, slots);
+  builder.build(slots, config);
+  gather_leaf_spheres(slots, scene.spheres, leaf_spheres);
+}
+
 template <template <class> class Buf>
 double build_once(const Scene& scene, const BuilderInfo& builder, const BuildConfig& config) {
   const std::size_t n = scene.spheres.size();
@@ -21,9 +29,7 @@ double build_once(const Scene& scene, const BuilderInfo& builder, const BuildCon
   const double seconds = seconds_of([&] {
     slots.resize(n);
     leaf_spheres.resize(n);
-    fill_slots(scene, slots);
-    builder.build(slots, config);
-    gather_leaf_spheres(slots, scene.spheres, leaf_spheres);
+    preprocess(scene, builder, config, slots, leaf_spheres);
   });
   benchmark::DoNotOptimize(slots.data());
   benchmark::DoNotOptimize(leaf_spheres.data());
@@ -45,11 +51,8 @@ void time_build(benchmark::State& state, uint64_t n, const BuilderInfo& builder,
         state.SetIterationTime(build_once<SmallPageBuffer>(scene, builder, config));
         break;
       case BuildMode::warm:
-        state.SetIterationTime(seconds_of([&] {
-          fill_slots(scene, slots);
-          builder.build(slots, config);
-          gather_leaf_spheres(slots, scene.spheres, leaf_spheres);
-        }));
+        state.SetIterationTime(
+            seconds_of([&] { preprocess(scene, builder, config, slots, leaf_spheres); }));
         benchmark::DoNotOptimize(slots.data());
         benchmark::DoNotOptimize(leaf_spheres.data());
         benchmark::ClobberMemory();

@@ -8,6 +8,7 @@ namespace bvhlab {
 
 inline constexpr uint32_t kNoHit = std::numeric_limits<uint32_t>::max();
 
+/* A miss has prim == kNoHit; its t is then not meaningful. */
 struct Hit {
   float t = std::numeric_limits<float>::infinity();
   uint32_t prim = kNoHit;  /* the sphere's index in the scene */

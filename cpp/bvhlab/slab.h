@@ -115,8 +115,11 @@ struct SlabSimd {
     const __m128 lower = _mm_set1_ps(tmin), upper = _mm_set1_ps(tmax);
     __m128 near = _mm_max_ps(_mm_min_ps(t2, t1), lower);
     __m128 far = _mm_min_ps(_mm_max_ps(t1, t2), upper);
-    near = _mm_blend_ps(near, lower, 0b1000);
-    far = _mm_blend_ps(far, upper, 0b1000);
+    // Lane 3 from the interval by mask, not _mm_blend_ps: that is SSE4.1, which a build without
+    // -march=native (the debug and sanitize presets) does not have, and fails to compile.
+    const __m128 lane3 = _mm_castsi128_ps(_mm_setr_epi32(0, 0, 0, -1));
+    near = _mm_or_ps(_mm_andnot_ps(lane3, near), _mm_and_ps(lane3, lower));
+    far = _mm_or_ps(_mm_andnot_ps(lane3, far), _mm_and_ps(lane3, upper));
     near = _mm_max_ps(near, _mm_shuffle_ps(near, near, _MM_SHUFFLE(2, 3, 0, 1)));
     near = _mm_max_ps(near, _mm_shuffle_ps(near, near, _MM_SHUFFLE(1, 0, 3, 2)));
     far = _mm_min_ps(far, _mm_shuffle_ps(far, far, _MM_SHUFFLE(2, 3, 0, 1)));

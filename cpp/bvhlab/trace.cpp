@@ -16,7 +16,7 @@ void for_each_row(int height, int threads, RowFn row) {
     for (int y = next++; y < height; y = next++) row(y);
   };
   std::vector<std::jthread> pool;
-  for (int i = 1; i < std::clamp(threads, 1, height); ++i) pool.emplace_back(worker);
+  for (int i = 1; i < std::min(threads, height); ++i) pool.emplace_back(worker);
   worker();
 }
 

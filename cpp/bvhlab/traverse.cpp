@@ -1,6 +1,5 @@
 #include "traverse.h"
 
-#include <array>
 #include <tuple>
 
 #include "slab.h"
@@ -11,58 +10,54 @@ namespace bvhlab {
 
 namespace {
 
-/* Each traversal kind wraps its template as a plain function of a box test: timed or counted. */
-template <class Slab>
+/* Each traversal names its template; Entry makes it two plain functions of one box test. */
 struct Recursive {
-  static Hit fast(const SceneView& s, const Ray& r) {
-    NoStats none{};
-    return trace_recursive<Slab>(s, r, none);
-  }
-  static Hit counted(const SceneView& s, const Ray& r, TraversalStats& st) {
+  template <class Slab, class Stats>
+  static Hit trace(const SceneView& s, const Ray& r, Stats& st) {
     return trace_recursive<Slab>(s, r, st);
   }
 };
-
 template <bool by_split_sign>
 struct Stack {
-  template <class Slab>
-  struct Kind {
-    static Hit fast(const SceneView& s, const Ray& r) {
-      NoStats none{};
-      return trace_stack<Slab, by_split_sign>(s, r, none);
-    }
-    static Hit counted(const SceneView& s, const Ray& r, TraversalStats& st) {
-      return trace_stack<Slab, by_split_sign>(s, r, st);
-    }
-  };
+  template <class Slab, class Stats>
+  static Hit trace(const SceneView& s, const Ray& r, Stats& st) {
+    return trace_stack<Slab, by_split_sign>(s, r, st);
+  }
+};
+struct NearestEntry {
+  template <class Slab, class Stats>
+  static Hit trace(const SceneView& s, const Ray& r, Stats& st) {
+    return trace_nearest_entry<Slab>(s, r, st);
+  }
 };
 
-template <class Slab>
-struct NearestEntry {
+template <class Kind, class Slab>
+struct Entry {
   static Hit fast(const SceneView& s, const Ray& r) {
     NoStats none{};
-    return trace_nearest_entry<Slab>(s, r, none);
+    return Kind::template trace<Slab>(s, r, none);
   }
   static Hit counted(const SceneView& s, const Ray& r, TraversalStats& st) {
-    return trace_nearest_entry<Slab>(s, r, st);
+    return Kind::template trace<Slab>(s, r, st);
   }
 };
 
 /* The grid: every traversal with every box test. Adding either is one line here. */
 using Slabs = std::tuple<SlabWilliams, SlabSmits, SlabMinMax, SlabMinMaxRobust, SlabSimd>;
 
-template <template <class> class Kind, class... S>
-void add_kind(std::vector<Traversal>& out, const char* name, std::tuple<S...>*) {
-  (out.push_back({name, S::kName, &Kind<S>::fast, &Kind<S>::counted}), ...);
+template <class Kind, class... S>
+void add_kind(std::vector<Traversal>& out, const char* name, std::tuple<S...>* = nullptr) {
+  (out.push_back({name, S::kName, &Entry<Kind, S>::fast, &Entry<Kind, S>::counted}), ...);
 }
 
 const std::vector<Traversal>& registry() {
   static const std::vector<Traversal> all = [] {
     std::vector<Traversal> out;
-    add_kind<Recursive>(out, "recursive", static_cast<Slabs*>(nullptr));
-    add_kind<Stack<false>::Kind>(out, "stack", static_cast<Slabs*>(nullptr));
-    add_kind<Stack<true>::Kind>(out, "ordered_axis", static_cast<Slabs*>(nullptr));
-    add_kind<NearestEntry>(out, "ordered_entry", static_cast<Slabs*>(nullptr));
+    const auto slabs = static_cast<Slabs*>(nullptr);
+    add_kind<Recursive>(out, "recursive", slabs);
+    add_kind<Stack<false>>(out, "stack", slabs);
+    add_kind<Stack<true>>(out, "ordered_axis", slabs);
+    add_kind<NearestEntry>(out, "ordered_entry", slabs);
     return out;
   }();
   return all;

@@ -1,0 +1,1 @@
+"""bvhlab's analysis: Google Benchmark JSON results -> tables, figures and reports/report.md."""

@@ -1,0 +1,91 @@
+"""Shared by the experiments that compare variants against a named baseline: the markdown of a
+stats.relative() table and the two standard panels (absolute value, ratio to the baseline)."""
+from __future__ import annotations
+
+from typing import Callable
+
+import numpy as np
+import pandas as pd
+
+from analysis import fmt, style
+
+Formatter = Callable[[float, float, float], str]
+
+
+def markdown(rel: pd.DataFrame, by: list[str], variant: str, baseline: object,
+             value_label: str = "median [95% CI]", value_fmt: Formatter = fmt.seconds_ci,
+             by_fmt: dict[str, Callable[[object], str]] | None = None) -> str:
+    """Rows of stats.relative(): the groups, the variant, its median with interval, its ratio to
+    the baseline with interval, and the Mann-Whitney p against the baseline."""
+    by_fmt = by_fmt or {}
+    header = ["N" if c == "n" else c.replace("_", " ") for c in by] + [variant.replace("_", " "), value_label,
+                                                  f"÷ {baseline}", "p (Mann-Whitney)", "reps"]
+    rows = []
+    for r in rel.itertuples(index=False):
+        d = r._asdict()
+        row = [by_fmt.get(c, _default(c))(d[c]) for c in by]
+        is_base = d[variant] == baseline
+        row += [str(d[variant]), value_fmt(d["median"], d["lo"], d["hi"]),
+                "1 (baseline)" if is_base else fmt.ratio_ci(d["ratio"], d["ratio_lo"], d["ratio_hi"]),
+                "" if is_base else fmt.p_value(d["p"]), str(d["reps"])]
+        rows.append(row)
+    return fmt.markdown_table(header, rows, align="l" * (len(by) + 1) + "rrrr")
+
+
+def _default(column: str) -> Callable[[object], str]:
+    return fmt.count if column == "n" else str
+
+
+def _positions(rel: pd.DataFrame, x: str, names: list, i: int, sub: pd.DataFrame,
+               offset: float) -> object:
+    """Where variant i's points go: at their x (spread by `offset`), or at slot i when every
+    point shares one x, so a single N becomes a categorical axis of the variants."""
+    if rel[x].nunique() == 1:
+        return np.full(len(sub), float(i))
+    return sub[x] * (1 + offset * (i - len(names) / 2)) if offset else sub[x]
+
+
+def absolute_panel(ax, rel: pd.DataFrame, x: str, variant: str, scale: float = 1.0,
+                   per_x: bool = False, order: list | None = None, offset: float = 0.0) -> None:
+    """Medians with intervals against x, one line per variant; scaled, or per unit of x."""
+    names = order or sorted(set(rel[variant]), key=str)
+    for i, name in enumerate(names):
+        sub = rel[rel[variant] == name].sort_values(x)
+        if sub.empty:
+            continue
+        f = scale / sub[x] if per_x else scale
+        err = np.vstack([(sub["median"] - sub["lo"]) * f, (sub["hi"] - sub["median"]) * f])
+        ax.errorbar(_positions(rel, x, names, i, sub, offset), sub["median"] * f,
+                    yerr=err.clip(min=0), marker=style.marker(i), color=style.colour(i),
+                    label=str(name))
+
+
+def ratio_panel(ax, rel: pd.DataFrame, x: str, variant: str, baseline: object,
+                order: list | None = None, offset: float = 0.0) -> None:
+    """Ratio to the baseline with intervals against x, one line per variant (baseline as 1)."""
+    names = order or sorted(set(rel[variant]), key=str)
+    ax.axhline(1.0, color="grey", linewidth=0.9, linestyle=":")
+    for i, name in enumerate(names):
+        if name == baseline:
+            continue
+        sub = rel[rel[variant] == name].sort_values(x)
+        if sub.empty:
+            continue
+        err = np.vstack([sub["ratio"] - sub["ratio_lo"], sub["ratio_hi"] - sub["ratio"]])
+        ax.errorbar(_positions(rel, x, names, i, sub, offset), sub["ratio"],
+                    yerr=err.clip(min=0), marker=style.marker(i), color=style.colour(i),
+                    label=f"{name} ÷ {baseline}")
+
+
+def x_axis(ax, rel: pd.DataFrame, x: str, variant: str, label: str, log: bool = True,
+           order: list | None = None, x_text: Callable[[object], str] = fmt.count) -> None:
+    """Labels the x axis: log (or linear) in x, or the variants' names when x is one value."""
+    if rel[x].nunique() == 1:
+        names = order or sorted(set(rel[variant]), key=str)
+        ax.set_xticks(range(len(names)), [str(n) for n in names], rotation=20)
+        ax.set_xlim(-0.5, len(names) - 0.5)
+        ax.set_xlabel(f"{variant.replace('_', ' ')} ({label} = {x_text(rel[x].iloc[0])})")
+        return
+    if log:
+        ax.set_xscale("log")
+    ax.set_xlabel(label)

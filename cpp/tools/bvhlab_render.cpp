@@ -60,17 +60,27 @@ std::vector<int> depth_list(const std::string& text) {
   return depths;
 }
 
+std::vector<std::string_view> builder_names() {
+  std::vector<std::string_view> names;
+  for (const BuilderInfo& b : builders()) names.push_back(b.name);
+  return names;
+}
+
+/* Throws naming the option when `name` is not among `known`. */
+void require_known(const std::string& option, const std::string& name,
+                   const std::vector<std::string_view>& known) {
+  for (std::string_view k : known)
+    if (k == name) return;
+  throw cli::UsageError("unknown --" + option + " '" + name + "' (one of " + join(known) + ")");
+}
+
 cli::Options declare_options() {
   cli::Options o;
   o.value("spheres", "1000", "number of spheres N");
   o.value("seed", std::to_string(kDefaultSeed), "scene seed (splitmix64)");
   o.value("width", "512", "image width in pixels");
   o.value("height", "512", "image height in pixels");
-  o.value("builder", std::string(builders().front().name), "tree builder: " + [] {
-    std::vector<std::string_view> n;
-    for (const BuilderInfo& b : builders()) n.push_back(b.name);
-    return join(n);
-  }());
+  o.value("builder", std::string(builders().front().name), "tree builder: " + join(builder_names()));
   const auto tuned = tuned_cutoff();
   o.value("cutoff", std::to_string(tuned ? tuned->cutoff : kDefaultCutoff),
           "insertion-sort breakpoint, 1 to 1024" +
@@ -98,13 +108,12 @@ int run(int argc, char** argv) {
   const uint64_t n = opt.integer("spheres", 1, Node::kMaxPrims - 1);
   const uint64_t seed = opt.integer("seed", 0, UINT64_MAX);
   Camera camera{int(opt.integer("width", 1, 16384)), int(opt.integer("height", 1, 16384))};
+  require_known("builder", opt.text("builder"), builder_names());
+  require_known("traversal", opt.text("traversal"), traversal_names());
+  require_known("slab", opt.text("slab"), slab_names());
   const BuilderInfo* builder = find_builder(opt.text("builder"));
-  if (builder == nullptr) throw cli::UsageError("unknown builder '" + opt.text("builder") + "'");
   const BuildConfig config{opt.integer("cutoff", 1, kMaxCutoff)};
   const Traversal* traversal = find_traversal(opt.text("traversal"), opt.text("slab"));
-  if (traversal == nullptr)
-    throw cli::UsageError("unknown traversal '" + opt.text("traversal") + "' or box test '" +
-                          opt.text("slab") + "'");
   const int threads = int(opt.integer("threads", 1, 256));
   check_writable("out", opt.text("out"));
   check_writable("heatmap", opt.text("heatmap"));

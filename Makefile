@@ -44,7 +44,7 @@ test-sanitize: build-sanitize ## GoogleTest suite under ASan and UBSan
 
 test-python: build ## pytest: experiment files, quick-profile results, analysis
 	@$(MAKE) --no-print-directory bench PROFILE=quick
-	BVHLAB_QUICK_RESULTS=results/$(HOST)/quick $(PYTHON) -m pytest -q experiments $(wildcard analysis)
+	BVHLAB_QUICK_RESULTS=results/$(HOST)/quick BVHLAB_BIN=$(BIN) $(PYTHON) -m pytest -q experiments cpp/tools analysis
 
 test: test-cpp test-sanitize test-python ## every test: C++ (release and sanitizers) and Python
 

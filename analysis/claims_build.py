@@ -12,30 +12,37 @@ def _share(r: float) -> float:
     return r / (1.0 + r)
 
 
+HOMEWORK_MAX_N = 500_000  # the largest row the homework ran: its claim is about its own table
+
+
 def claim_a(frames: Frames) -> Claim:
+    """Judged over the homework's own rows (N <= 500,000); larger N is reported beside it."""
     exps = ("homework_table",)
     if (c := missing(frames, "a", exps)):
         return c
     build = by_n(frames, "homework_table", "BM_Build", mode="cold")
     trace = by_n(frames, "homework_table", "BM_Trace")
-    res = per_n_ratios(build, trace, ">")
+    every = per_n_ratios(build, trace, ">")
+    res = [x for x in every if x[0] <= HOMEWORK_MAX_N]
     if not res:
-        return untested("a", exps, "Not tested: no N has both a cold build and a trace.")
+        return untested("a", exps, "Not tested: no N of the homework's range has both a cold "
+                                   "build and a trace.")
     verdict = stats.combine(v for _, _, v in res)
     n, r, _ = res[-1]
-    lo_n, lo_r, _ = min(res, key=lambda x: x[1].value)
-    hi_n, hi_r, _ = max(res, key=lambda x: x[1].value)
     conclusion = {
-        stats.SUPPORTED: "preprocessing dominates at every N measured",
-        stats.REFUTED: "ray tracing dominates at every N measured, as the homework's own "
-                       "numbers already showed",
-        stats.UNCLEAR: "neither part dominates at every N",
+        stats.SUPPORTED: "preprocessing dominates at every N the homework ran",
+        stats.REFUTED: "ray tracing dominates at every N the homework ran, as its own numbers "
+                       "already showed",
+        stats.UNCLEAR: "neither part dominates at every N the homework ran",
     }[verdict]
-    sentence = (f"The cold build is {fmt.percent_ci(_share(r.value), _share(r.lo), _share(r.hi))}"
-                f" of build + trace at N = {fmt.count(n)}, from {fmt.percent(_share(lo_r.value))}"
-                f" (N = {fmt.count(lo_n)}) to {fmt.percent(_share(hi_r.value))} "
-                f"(N = {fmt.count(hi_n)}); {split_text(res, 'the build takes longer')}: "
-                f"{conclusion}.")
+    beyond = [x for x in every if x[0] > HOMEWORK_MAX_N]
+    beyond_text = "".join(
+        f"; beyond its range the build is {fmt.percent_ci(_share(b.value), _share(b.lo), _share(b.hi))}"
+        f" at N = {fmt.count(bn)}" for bn, b, _ in beyond[-1:])
+    sentence = (f"Over the homework's rows (N = 1 to {fmt.count(HOMEWORK_MAX_N)}) the cold build is "
+                f"at most {fmt.percent(max(_share(x[1].value) for x in res))} of build + trace "
+                f"({fmt.percent_ci(_share(r.value), _share(r.lo), _share(r.hi))} at N = "
+                f"{fmt.count(n)}): {conclusion}{beyond_text}; {split_text(every, 'the build takes longer')}.")
     return Claim("a", HYPOTHESES["a"], verdict, f"build share of build + trace, N = {fmt.count(n)}",
                  _share(r.value), _share(r.lo), _share(r.hi), sentence, exps, unit="share")
 

@@ -7,6 +7,7 @@ add_library(bvhlab STATIC
   bvhlab/memory.cpp
   bvhlab/quality.cpp
   bvhlab/scene.cpp
+  bvhlab/scene_family.cpp
   bvhlab/trace.cpp
   bvhlab/traverse.cpp
   bvhlab/tuned.cpp
@@ -25,7 +26,7 @@ target_link_libraries(bvhlab_tests PRIVATE bvhlab_image GTest::gtest_main)
 include(GoogleTest)
 gtest_discover_tests(bvhlab_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(bvhlab-render tools/bvhlab_render.cpp tools/options.cpp)
+add_executable(bvhlab-render tools/bvhlab_render.cpp tools/options.cpp tools/render_request.cpp)
 target_link_libraries(bvhlab-render PRIVATE bvhlab_image)
 
 add_subdirectory(bench)

@@ -16,6 +16,8 @@ namespace bvhlab {
 struct BuildConfig {
   /* Quickselect sorts subarrays of at most this many elements by insertion (1 to kMaxCutoff). */
   std::size_t cutoff = kDefaultCutoff;
+  /* Threads to build with; the tree is the same for any count. */
+  int threads = 1;
 };
 
 using BuildFn = void (*)(std::span<Node> slots, const BuildConfig& config);

@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "build.h"
+#include "parallel.h"
 #include "split_key.h"
 
 namespace bvhlab {
@@ -55,19 +56,31 @@ Aabb bounds_of(std::span<const Node> a) {
   return box;
 }
 
+/* Subtrees smaller than this are built on the thread that reached them. */
+constexpr uint32_t kParallelMin = 1u << 15;
+
 /* Splits slots[first, first + n) and recurses, then, on the way back up, writes the interior
-   node's box over the slot of the last leaf on its left, which nothing reads again. */
+   node's box over the slot of the last leaf on its left, which nothing reads again. The two
+   subtrees touch disjoint slots, so with threads to spare they are built side by side. */
 template <class Split, bool Longest>
 Aabb build_subtree(std::span<Node> slots, uint32_t first, uint32_t n, int depth,
-                   std::size_t cutoff) {
+                   std::size_t cutoff, int threads) {
   if (n == 1) return slots[first].box;
   const uint32_t left = left_size(n);
   const std::span<Node> range = slots.subspan(first, n);
   const int axis = Longest ? bounds_of(range).longest_axis() : depth % 3;
   split_on<Split>(axis, range, left, cutoff);
-  const Aabb box = merge(build_subtree<Split, Longest>(slots, first, left, depth + 1, cutoff),
-                         build_subtree<Split, Longest>(slots, first + left, n - left, depth + 1,
-                                                       cutoff));
+  Aabb left_box, right_box;
+  maybe_in_parallel(
+      threads > 1 && n >= kParallelMin,
+      [&] {
+        left_box = build_subtree<Split, Longest>(slots, first, left, depth + 1, cutoff, threads / 2);
+      },
+      [&] {
+        right_box = build_subtree<Split, Longest>(slots, first + left, n - left, depth + 1, cutoff,
+                                                  threads - threads / 2);
+      });
+  const Aabb box = merge(left_box, right_box);
   Node& node = slots[first + left - 1];
   node.box = box;
   node.leaf |= uint32_t(axis) << Node::kPrimBits;
@@ -77,7 +90,8 @@ Aabb build_subtree(std::span<Node> slots, uint32_t first, uint32_t n, int depth,
 template <class Split, bool Longest>
 void build_complete(std::span<Node> slots, const BuildConfig& config) {
   if (slots.empty()) return;
-  build_subtree<Split, Longest>(slots, 0, uint32_t(slots.size()), 0, config.cutoff);
+  build_subtree<Split, Longest>(slots, 0, uint32_t(slots.size()), 0, config.cutoff,
+                                config.threads);
 }
 
 }  // namespace

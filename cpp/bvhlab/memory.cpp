@@ -24,7 +24,7 @@ std::optional<uint64_t> proc_field_bytes(const char* path, const std::string& ke
 uint64_t estimate_render_bytes(uint64_t n, int width, int height, bool counted) {
   const uint64_t pixels = uint64_t(width) * uint64_t(height);
   const uint64_t per_pixel = sizeof(Hit) + (counted ? sizeof(TraversalStats) + 4 : 0) + 4;
-  return n * (2 * sizeof(Sphere) + sizeof(Node)) + pixels * per_pixel;
+  return n * (sizeof(Sphere) + sizeof(Node)) + pixels * per_pixel;
 }
 
 std::optional<uint64_t> available_memory_bytes() {

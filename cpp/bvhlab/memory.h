@@ -6,8 +6,8 @@
 
 namespace bvhlab {
 
-/* Bytes that tracing n spheres at width x height needs: the scene, the tree's slots, the spheres
-   in leaf order, and the frame. */
+/* Bytes that tracing n spheres at width x height needs: the tree's slots, the spheres in leaf
+   order (the scene is made on the fly, never held whole) and the frame. */
 uint64_t estimate_render_bytes(uint64_t n, int width, int height, bool counted);
 
 /* MemAvailable from /proc/meminfo, if readable. */

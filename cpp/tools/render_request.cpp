@@ -1,0 +1,142 @@
+#include "render_request.h"
+
+#include <unistd.h>
+
+#include <charconv>
+#include <filesystem>
+#include <sstream>
+
+#include "bvhlab/json.h"
+#include "bvhlab/memory.h"
+#include "bvhlab/tuned.h"
+
+namespace bvhlab::cli {
+
+namespace {
+
+std::string join(const std::vector<std::string_view>& names) {
+  std::string out;
+  for (std::string_view n : names) out += (out.empty() ? "" : ", ") + std::string(n);
+  return out;
+}
+
+std::vector<std::string_view> builder_names() {
+  std::vector<std::string_view> names;
+  for (const BuilderInfo& b : builders()) names.push_back(b.name);
+  return names;
+}
+
+std::vector<std::string_view> scene_names() {
+  std::vector<std::string_view> names;
+  for (const SceneFamily& f : scene_families()) names.push_back(f.name);
+  return names;
+}
+
+/* Throws naming the option when `name` is not among `known`. */
+void require_known(const std::string& option, const std::string& name,
+                   const std::vector<std::string_view>& known) {
+  for (std::string_view k : known)
+    if (k == name) return;
+  throw UsageError("unknown --" + option + " '" + name + "' (one of " + join(known) + ")");
+}
+
+/* Fails now, before any work, if `path`'s directory cannot take a new file. */
+void check_writable(const std::string& option, const std::string& path) {
+  if (path.empty()) return;
+  std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  if (dir.empty()) dir = ".";
+  if (!std::filesystem::is_directory(dir) || access(dir.c_str(), W_OK) != 0)
+    throw UsageError("--" + option + " " + path + ": directory " + dir.string() +
+                     " does not exist or is not writable");
+}
+
+/* "1,3,5" as depths from 0 to 63. */
+std::vector<int> depth_list(const std::string& text) {
+  std::vector<int> depths;
+  std::stringstream items(text);
+  for (std::string item; std::getline(items, item, ',');) {
+    int d = -1;
+    const auto [end, ec] = std::from_chars(item.data(), item.data() + item.size(), d);
+    if (item.empty() || ec != std::errc() || end != item.data() + item.size() || d < 0 || d > 63)
+      throw UsageError("--levels must be depths from 0 to 63 separated by commas, got '" + text +
+                       "'");
+    depths.push_back(d);
+  }
+  return depths;
+}
+
+std::string json_names(const std::vector<std::string_view>& names) {
+  std::string out = "[";
+  for (std::string_view n : names) out += (out.size() > 1 ? ", " : "") + JsonObject::quoted(n);
+  return out + "]";
+}
+
+}  // namespace
+
+Options render_options() {
+  Options o;
+  o.value("scene", "uniform", "scene family: " + join(scene_names()));
+  o.value("spheres", "1000", "number of spheres N");
+  o.value("seed", std::to_string(kDefaultSeed), "scene seed (splitmix64)");
+  o.value("width", "512", "image width in pixels");
+  o.value("height", "512", "image height in pixels");
+  o.value("builder", std::string(builders().front().name), "tree builder: " + join(builder_names()));
+  const auto tuned = tuned_cutoff();
+  o.value("cutoff", std::to_string(tuned ? tuned->cutoff : kDefaultCutoff),
+          "insertion-sort breakpoint, 1 to 1024" +
+              (tuned ? " (tuned: " + tuned->source.string() + ")" : std::string()));
+  o.value("traversal", std::string(kDefaultTraversal), "traversal: " + join(traversal_names()));
+  o.value("slab", std::string(kDefaultSlab), "box test: " + join(slab_names()));
+  o.value("threads", "1", "threads for the build and the trace (the same image for any count)");
+  o.value("out", "", "shaded render to write (.png)");
+  o.value("heatmap", "", "heatmap of box tests per pixel to write (.png)");
+  o.value("hierarchy", "", "render with the boxes of tree levels drawn over it (.png)");
+  o.value("levels", "1,3,5", "the tree depths --hierarchy draws, 0 the root");
+  o.flag("no-counts", "skip the second, counting trace (box tests per ray, heatmap)");
+  o.flag("list", "print the scenes, builders, traversals and box tests as JSON, and stop");
+  o.flag("help", "print this help");
+  return o;
+}
+
+RenderRequest render_request(const Options& opt) {
+  require_known("scene", opt.text("scene"), scene_names());
+  require_known("builder", opt.text("builder"), builder_names());
+  require_known("traversal", opt.text("traversal"), traversal_names());
+  require_known("slab", opt.text("slab"), slab_names());
+  RenderRequest r;
+  r.scene = find_scene_family(opt.text("scene"));
+  r.spheres = opt.integer("spheres", 1, Node::kMaxPrims - 1);
+  r.seed = opt.integer("seed", 0, UINT64_MAX);
+  r.camera = Camera{int(opt.integer("width", 1, 16384)), int(opt.integer("height", 1, 16384))};
+  r.builder = find_builder(opt.text("builder"));
+  r.threads = int(opt.integer("threads", 1, 256));
+  r.config = BuildConfig{opt.integer("cutoff", 1, kMaxCutoff), r.threads};
+  r.cutoff_from = opt.given("cutoff") ? "option" : tuned_cutoff() ? "tuned" : "default";
+  r.traversal = find_traversal(opt.text("traversal"), opt.text("slab"));
+  r.counts = !opt.given("no-counts");
+  r.out = opt.text("out");
+  r.heatmap = opt.text("heatmap");
+  r.hierarchy = opt.text("hierarchy");
+  r.levels = depth_list(opt.text("levels"));
+  if (!r.counts && !r.heatmap.empty())
+    throw UsageError("--heatmap needs the counting trace that --no-counts skips");
+  check_writable("out", r.out);
+  check_writable("heatmap", r.heatmap);
+  check_writable("hierarchy", r.hierarchy);
+  const uint64_t needed =
+      estimate_render_bytes(r.spheres, r.camera.width, r.camera.height, r.counts);
+  const auto available = available_memory_bytes();
+  if (available && needed > *available)
+    throw UsageError("--spheres " + std::to_string(r.spheres) + " needs about " +
+                     std::to_string(needed >> 20) + " MiB, but only " +
+                     std::to_string(*available >> 20) + " MiB are available");
+  return r;
+}
+
+std::string list_json() {
+  return "{\"scenes\": " + json_names(scene_names()) + ", \"builders\": " +
+         json_names(builder_names()) + ", \"traversals\": " + json_names(traversal_names()) +
+         ", \"slabs\": " + json_names(slab_names()) + "}";
+}
+
+}  // namespace bvhlab::cli

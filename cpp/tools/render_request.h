@@ -1,0 +1,41 @@
+#pragma once
+// What one bvhlab-render run is asked to do, parsed and checked in full before any work starts.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "bvhlab/build.h"
+#include "bvhlab/camera.h"
+#include "bvhlab/scene_family.h"
+#include "bvhlab/traverse.h"
+#include "options.h"
+
+namespace bvhlab::cli {
+
+struct RenderRequest {
+  const SceneFamily* scene;
+  uint64_t spheres;
+  uint64_t seed;
+  Camera camera;
+  const BuilderInfo* builder;
+  BuildConfig config;
+  std::string cutoff_from;  /* "option", "tuned" or "default" */
+  const Traversal* traversal;
+  int threads;
+  bool counts;
+  std::string out, heatmap, hierarchy;
+  std::vector<int> levels;
+};
+
+/* The options bvhlab-render takes, with their defaults (the tuned cutoff, if any). */
+Options render_options();
+
+/* The request the parsed options make; throws UsageError naming the first problem: an unknown
+   name, a number out of range, an unwritable output, or more memory than is available. */
+RenderRequest render_request(const Options& options);
+
+/* The scenes, builders, traversals and box tests there are, as one JSON object. */
+std::string list_json();
+
+}  // namespace bvhlab::cli

@@ -140,7 +140,7 @@ def _rows(path: Path, benchmarks: list, context: dict) -> list[dict]:
             raise LoadError(f"{path}: benchmark {name} failed: {b.get('error_message', '')}")
         try:
             family, fields = parse_name(name)
-            row = {"family": family, "name": name.removesuffix("/manual_time")}
+            row = {"family": family, "name": name.removesuffix("/manual_time").removesuffix("/real_time")}
             row.update(fields)
             row.update(repetition=int(b["repetition_index"]), repetitions=int(b["repetitions"]),
                        iterations=int(b["iterations"]))

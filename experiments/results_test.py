@@ -45,7 +45,7 @@ def test_benchmark_results_follow_the_schema(exp) -> None:
     for b in runs:
         base, *fields = b["run_name"].split("/")
         assert base.startswith("BM_")
-        fields = [f for f in fields if f != "manual_time"]
+        fields = [f for f in fields if f not in ("manual_time", "real_time")]
         assert fields and all(FIELD.match(f) for f in fields), b["run_name"]
         if any(f.startswith("n:") for f in fields):
             assert int(dict(f.split(":") for f in fields)["n"]) >= 1

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "args.h"
+#include "bvhlab/parallel.h"
 #include "bvhlab/reference.h"
 #include "bvhlab/rng.h"
 
@@ -19,9 +20,10 @@ const Scene& scene_of(uint64_t n) {
   return *slot;
 }
 
-void fill_slots(const Scene& scene, std::span<Node> slots) {
-  for (std::size_t i = 0; i < scene.spheres.size(); ++i)
-    slots[i] = {bounds(scene.spheres[i]), uint32_t(i)};
+void fill_slots(const Scene& scene, std::span<Node> slots, int threads) {
+  const std::span<const Sphere> spheres = scene.spheres;
+  parallel_for(slots.size(), threads,
+               [&](std::size_t i) { slots[i] = {bounds(spheres[i]), uint32_t(i)}; });
 }
 
 Prepared prepare(uint64_t n, std::string_view builder, const BuildConfig& config) {

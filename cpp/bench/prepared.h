@@ -25,7 +25,7 @@ struct Prepared {
 const Scene& scene_of(uint64_t n);
 
 /* The boxes of a scene's spheres, in scene order: every builder's input. */
-void fill_slots(const Scene& scene, std::span<Node> slots);
+void fill_slots(const Scene& scene, std::span<Node> slots, int threads = 1);
 
 /* Builds `builder` over scene_of(n); not cached. */
 Prepared prepare(uint64_t n, std::string_view builder, const BuildConfig& config = {});

@@ -1,6 +1,7 @@
 #include "timed.h"
 
 #include "args.h"
+#include "bvhlab/parallel.h"
 #include "harness.h"
 
 namespace bvhlab::bench {
@@ -13,12 +14,15 @@ BuildMode build_mode_named(std::string_view name) {
 
 namespace {
 
-/* The preprocessing every build benchmark times: boxes into slots, build, leaf-ordered spheres. */
+/* The preprocessing every build benchmark times: boxes into slots, build, leaf-ordered spheres,
+   each on config.threads threads. */
 void preprocess(const Scene& scene, const BuilderInfo& builder, const BuildConfig& config,
                 std::span<Node> slots, std::span<Sphere> leaf_spheres) {
-  fill_slots(scene, slots);
+  const std::span<const Sphere> spheres = scene.spheres;
+  fill_slots(scene, slots, config.threads);
   builder.build(slots, config);
-  gather_leaf_spheres(slots, scene.spheres, leaf_spheres);
+  parallel_for(slots.size(), config.threads,
+               [&](std::size_t i) { leaf_spheres[i] = spheres[slots[i].prim()]; });
 }
 
 template <template <class> class Buf>
@@ -62,10 +66,11 @@ void time_build(benchmark::State& state, uint64_t n, const BuilderInfo& builder,
   state.counters["n"] = double(n);
 }
 
-void time_trace(benchmark::State& state, const Prepared& prepared, const Traversal& traversal) {
+void time_trace(benchmark::State& state, const Prepared& prepared, const Traversal& traversal,
+                int threads) {
   const Camera camera;
   for (auto _ : state) {
-    Frame frame = trace_frame(prepared.view(), camera, traversal);
+    Frame frame = trace_frame(prepared.view(), camera, traversal, threads);
     benchmark::DoNotOptimize(frame.hits.data());
     benchmark::ClobberMemory();
   }

@@ -20,12 +20,13 @@ inline constexpr std::string_view kBuildModes[] = {"cold", "cold4k", "warm"};
 BuildMode build_mode_named(std::string_view name);
 
 /* Times the preprocessing: the spheres' boxes into the slots, the build, and the gather of the
-   spheres into leaf order. The scene itself is made beforehand, untimed. */
+   spheres into leaf order, on config.threads threads. The scene is made beforehand, untimed. */
 void time_build(benchmark::State& state, uint64_t n, const BuilderInfo& builder,
                 const BuildConfig& config, BuildMode mode);
 
 /* Times tracing the whole image. */
-void time_trace(benchmark::State& state, const Prepared& prepared, const Traversal& traversal);
+void time_trace(benchmark::State& state, const Prepared& prepared, const Traversal& traversal,
+                int threads = 1);
 
 /* The tree's shape and its cost per ray, as benchmark counters (measured once, untimed). */
 struct TreeCounters {

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-BIN = Path(os.environ.get("BVHLAB_BIN", Path(__file__).resolve().parents[2] / "build/release/bin"))
+BIN = Path(os.environ.get("BVHLAB_BIN", Path(__file__).resolve().parents[2] / "build/release/bin")).resolve()
 RENDER = BIN / "bvhlab-render"
 PNG = b"\x89PNG\r\n\x1a\n"
 

@@ -30,3 +30,4 @@ add_executable(bvhlab-render tools/bvhlab_render.cpp tools/options.cpp tools/ren
 target_link_libraries(bvhlab-render PRIVATE bvhlab_image)
 
 add_subdirectory(bench)
+add_subdirectory(embree)

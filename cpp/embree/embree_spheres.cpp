@@ -1,0 +1,179 @@
+#include "embree_spheres.h"
+
+#include <cstddef>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "embree/stdout_capture.h"
+
+namespace bvhlab::embree {
+
+namespace {
+
+// A Sphere is exactly the float4 (x, y, z, radius) vertex of RTC_GEOMETRY_TYPE_SPHERE_POINT, so
+// the vertex buffer is one copy.
+static_assert(sizeof(Sphere) == 4 * sizeof(float) && offsetof(Sphere, radius) == 3 * sizeof(float));
+
+RTCBuildQuality rtc_quality(Quality quality) {
+  switch (quality) {
+    case Quality::low:
+      return RTC_BUILD_QUALITY_LOW;
+    case Quality::medium:
+      return RTC_BUILD_QUALITY_MEDIUM;
+    case Quality::high:
+      return RTC_BUILD_QUALITY_HIGH;
+  }
+  return RTC_BUILD_QUALITY_MEDIUM;
+}
+
+struct GeometryRelease {
+  void operator()(RTCGeometry geometry) const { rtcReleaseGeometry(geometry); }
+};
+
+/* Primary rays of one image are coherent: the hint lets Embree choose its packet-friendly paths
+   (RTC_INTERSECT_CONTEXT_FLAG_COHERENT); it never changes a hit. */
+RTCIntersectContext context(bool coherent) {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  if (coherent) ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  return ctx;
+}
+
+RTCRayHit ray_hit(const Ray& ray) {
+  RTCRayHit rh;
+  rh.ray = {ray.origin.x, ray.origin.y, ray.origin.z, ray.tmin, ray.dir.x, ray.dir.y,
+            ray.dir.z,    0.0f,         ray.tmax,     ~0u,      0,         0};
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  return rh;
+}
+
+/* Embree's answer as ours: geomID is 0 (the one geometry) on a hit, primID the vertex index. */
+Hit to_hit(unsigned geom_id, unsigned prim_id, float tfar) {
+  if (geom_id == RTC_INVALID_GEOMETRY_ID) return {};
+  return {tfar, prim_id, kNoHit};
+}
+
+Hit intersect1(RTCScene scene, RTCIntersectContext& ctx, const Ray& ray) {
+  RTCRayHit rh = ray_hit(ray);
+  rtcIntersect1(scene, &ctx, &rh);
+  return to_hit(rh.hit.geomID, rh.hit.primID, rh.ray.tfar);
+}
+
+}  // namespace
+
+EmbreeSpheres::EmbreeSpheres(std::span<const Sphere> spheres, const Config& config)
+    : EmbreeSpheres(Device(config), spheres, config.quality) {}
+
+EmbreeSpheres::EmbreeSpheres(const Device& device, std::span<const Sphere> spheres, Quality quality)
+    : device_(device), size_(spheres.size()) {
+  // Hits carry 32-bit primitive ids, and RTC_INVALID_GEOMETRY_ID is ~0u.
+  if (spheres.size() >= std::numeric_limits<uint32_t>::max())
+    throw std::invalid_argument("Embree: too many spheres for 32-bit primitive ids");
+  const auto build = [&] {
+    scene_.reset(rtcNewScene(device_.get()));
+    device_.check("rtcNewScene");
+    rtcSetSceneBuildQuality(scene_.get(), rtc_quality(quality));
+    device_.check("rtcSetSceneBuildQuality");
+    // An empty geometry is an error to Embree; no spheres is an empty scene, which misses.
+    if (!spheres.empty()) {
+      const std::unique_ptr<RTCGeometryTy, GeometryRelease> geometry(
+          rtcNewGeometry(device_.get(), RTC_GEOMETRY_TYPE_SPHERE_POINT));
+      device_.check("rtcNewGeometry(RTC_GEOMETRY_TYPE_SPHERE_POINT)");
+      void* vertices = rtcSetNewGeometryBuffer(geometry.get(), RTC_BUFFER_TYPE_VERTEX, 0,
+                                               RTC_FORMAT_FLOAT4, sizeof(Sphere), spheres.size());
+      device_.check("rtcSetNewGeometryBuffer");
+      std::memcpy(vertices, spheres.data(), spheres.size_bytes());
+      rtcCommitGeometry(geometry.get());
+      device_.check("rtcCommitGeometry");
+      rtcAttachGeometry(scene_.get(), geometry.get());  // the scene now holds a reference
+      device_.check("rtcAttachGeometry");
+    }
+    rtcCommitScene(scene_.get());
+    device_.check("rtcCommitScene");
+  };
+  if (device_.config().verbose) {
+    stats_ = parse_tree_stats(capture_stdout(build));
+  } else {
+    build();
+  }
+}
+
+EmbreeSpheres& EmbreeSpheres::operator=(EmbreeSpheres&& other) noexcept {
+  if (this != &other) {
+    scene_.reset();
+    device_ = std::move(other.device_);
+    scene_ = std::move(other.scene_);
+    size_ = other.size_;
+    stats_ = std::move(other.stats_);
+  }
+  return *this;
+}
+
+Hit EmbreeSpheres::trace(const Ray& ray) const {
+  RTCIntersectContext ctx = context(false);
+  const Hit hit = intersect1(scene_.get(), ctx, ray);
+  device_.check("rtcIntersect1");
+  return hit;
+}
+
+Frame EmbreeSpheres::trace_frame(const Camera& camera) const {
+  Frame frame{camera.width, camera.height,
+              std::vector<Hit>(std::size_t(camera.width) * camera.height)};
+  RTCIntersectContext ctx = context(true);
+  for (int y = 0; y < camera.height; ++y) {
+    Hit* row = frame.hits.data() + std::size_t(y) * camera.width;
+    for (int x = 0; x < camera.width; ++x)
+      row[x] = intersect1(scene_.get(), ctx, camera.primary_ray(x, y));
+  }
+  device_.check("rtcIntersect1");  // once a frame: the check takes a lock in Embree
+  return frame;
+}
+
+Frame EmbreeSpheres::trace_frame_packets(const Camera& camera) const {
+  constexpr int kTile = 4;  // 4x4 = 16 lanes
+  const int w = camera.width, h = camera.height;
+  Frame frame{w, h, std::vector<Hit>(std::size_t(w) * h)};
+  RTCIntersectContext ctx = context(true);
+  // rtcIntersect16 requires both the packet and its valid mask 64-byte aligned (RTCRayHit16 is
+  // RTC_ALIGN(64); the mask must be told).
+  RTCRayHit16 rh;
+  alignas(64) int valid[16];
+  for (int ty = 0; ty < h; ty += kTile) {
+    for (int tx = 0; tx < w; tx += kTile) {
+      for (int lane = 0; lane < 16; ++lane) {
+        const int x = tx + lane % kTile, y = ty + lane / kTile;
+        valid[lane] = x < w && y < h ? -1 : 0;
+        // A lane off the image still gets a well-formed ray (the edge pixel's), though masked.
+        const Ray ray = camera.primary_ray(std::min(x, w - 1), std::min(y, h - 1));
+        rh.ray.org_x[lane] = ray.origin.x;
+        rh.ray.org_y[lane] = ray.origin.y;
+        rh.ray.org_z[lane] = ray.origin.z;
+        rh.ray.tnear[lane] = ray.tmin;
+        rh.ray.dir_x[lane] = ray.dir.x;
+        rh.ray.dir_y[lane] = ray.dir.y;
+        rh.ray.dir_z[lane] = ray.dir.z;
+        rh.ray.time[lane] = 0.0f;
+        rh.ray.tfar[lane] = ray.tmax;
+        rh.ray.mask[lane] = ~0u;
+        rh.ray.id[lane] = unsigned(lane);
+        rh.ray.flags[lane] = 0;
+        rh.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
+      }
+      rtcIntersect16(valid, scene_.get(), &ctx, &rh);
+      for (int lane = 0; lane < 16; ++lane) {
+        if (valid[lane] == 0) continue;
+        const int x = tx + lane % kTile, y = ty + lane / kTile;
+        frame.hits[std::size_t(y) * w + x] =
+            to_hit(rh.hit.geomID[lane], rh.hit.primID[lane], rh.ray.tfar[lane]);
+      }
+    }
+  }
+  device_.check("rtcIntersect16");
+  return frame;
+}
+
+}  // namespace bvhlab::embree

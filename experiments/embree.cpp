@@ -1,0 +1,194 @@
+// Intel Embree 3 as the baseline (issue 5, item 4): its build (one thread) and its traces, single
+// rays (rtcIntersect1) and 16-ray packets (rtcIntersect16 over 4x4 tiles), beside bvhlab's
+// homework build and its recursive and near-child-first traversals, on the same scene and rays,
+// in one run. Embree's image is checked first: the reference checksum up to N = 10^4, and above
+// it at least 99.99% of pixels naming the sphere bvhlab's homework tree names.
+
+#include <cstdio>
+#include <cstdlib>
+#include <optional>
+#include <stdexcept>
+
+#include "bench/harness.h"
+#include "bench/timed.h"
+#include "bvhlab/quality.h"
+#include "embree/embree_spheres.h"
+
+namespace bvhlab::bench {
+namespace {
+
+using embree::EmbreeSpheres;
+using embree::Quality;
+
+constexpr uint64_t kExactUpTo = 10000;    // Embree's float code may differ at silhouettes above
+constexpr double kMinAgreement = 0.9999;  // the share of pixels that must agree above it
+
+/* The share of pixels whose sphere is the same in both frames. */
+double agreement(const Frame& a, const Frame& b) {
+  std::size_t same = 0;
+  for (std::size_t i = 0; i < a.hits.size(); ++i) same += a.hits[i].prim == b.hits[i].prim;
+  return double(same) / double(a.hits.size());
+}
+
+/* Exits with status 3 unless Embree's frame may stand for the reference image (see the top). */
+double require_agreement(const std::string& variant, uint64_t n, const Frame& frame,
+                         const Frame& ours) {
+  if (n <= kExactUpTo) require_reference_image(variant, n, frame);
+  const double share = agreement(frame, ours);
+  if (share < kMinAgreement) {
+    std::fprintf(stderr,
+                 "bvhlab bench: %s agrees with bvhlab's homework tree on only %.6f of the pixels "
+                 "at N=%llu (at least %.4f required): not timed\n",
+                 variant.c_str(), share, (unsigned long long)n, kMinAgreement);
+    std::exit(3);
+  }
+  return share;
+}
+
+/* Embree's own statistics of its tree, as counters (Embree's SAH: see embree_stats.h). */
+void set_embree_counters(benchmark::State& state, const embree::TreeStats& s, double share) {
+  state.counters["embree_sah"] = s.sah;
+  state.counters["embree_leaf_sah"] = s.leaf_sah;
+  state.counters["depth"] = double(s.depth);
+  state.counters["nodes"] = double(s.nodes);
+  state.counters["leaves"] = double(s.leaves);
+  state.counters["bytes_per_prim"] = s.bytes_per_prim;
+  state.counters["agreement"] = share;
+}
+
+/* Times Embree's build as time_build times bvhlab's cold one: the spheres into Embree's vertex
+   buffer, the geometry and scene commits; the device (its thread pool) exists beforehand and
+   the scene is released after the clock stops. */
+void time_embree_build(benchmark::State& state, const embree::Device& device,
+                       std::span<const Sphere> spheres, Quality quality) {
+  for (auto _ : state) {
+    std::optional<EmbreeSpheres> scene;
+    state.SetIterationTime(seconds_of([&] { scene.emplace(device, spheres, quality); }));
+    benchmark::DoNotOptimize(scene);
+    benchmark::ClobberMemory();
+  }
+  state.counters["n"] = double(spheres.size());
+}
+
+template <class TraceFn>
+void time_embree_trace(benchmark::State& state, TraceFn trace) {
+  const Camera camera;
+  for (auto _ : state) {
+    Frame frame = trace(camera);
+    benchmark::DoNotOptimize(frame.hits.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["rays"] = double(camera.width) * camera.height;
+}
+
+std::string count(uint64_t n) {
+  return std::to_string(n);
+}
+
+void register_all(ExperimentArgs& args) {
+  const auto sizes = args.integers("spheres", {10000, 1000000, 10000000}, 1, Node::kMaxPrims - 1);
+  const auto quality_words = args.words("qualities", {"medium", "high"});
+  // Qualities after the first are timed only up to this N: Embree 3.13.5 builds spheres the same
+  // way at every quality (the embree_sah counters show it), and a 10^7 build takes seconds.
+  const uint64_t others_up_to = args.integers("other_qualities_up_to", {UINT64_MAX})[0];
+  // Builds are timed only up to this N: the goals compare builds at 10^6, and single-thread
+  // builds at 10^7 take seconds each (homework_table times the homework's there).
+  const uint64_t builds_up_to = args.integers("builds_up_to", {UINT64_MAX})[0];
+  const auto traversals = args.words("traversals", {"recursive", "ordered_axis"});
+  args.reject_unused();
+  std::vector<Quality> qualities;
+  for (const std::string& word : quality_words) {
+    try {
+      qualities.push_back(embree::quality_named(word));
+    } catch (const std::invalid_argument& e) {
+      usage_error(e.what());
+    }
+  }
+  for (const std::string& name : traversals) traversal_named(name);
+  const BuilderInfo& homework = builder_named("homework");
+
+  // One thread for every Embree measurement; the verbose device's builds are never timed.
+  static const embree::Device timed_device(embree::Config{Quality::medium, 1, false});
+  static const embree::Device verbose_device(embree::Config{Quality::medium, 1, true});
+
+  for (const uint64_t n : sizes) {
+    progress("N = " + count(n) + ": bvhlab's homework tree and its images");
+    const Scene& scene = scene_of(n);
+    auto p = std::make_shared<Prepared>(prepare(n, "homework"));
+    const Frame ours = trace_frame(p->view(), Camera{}, traversal_named("recursive"));
+    require_reference_image("homework/recursive/williams", n, ours);
+    const double sah = tree_quality(p->tree.nodes, p->leaf_spheres).sah_cost;
+
+    if (n <= builds_up_to)
+      add_benchmark(bench_name("BM_Build", {{"builder", "homework"}, {"n", count(n)}}),
+                    [n, &homework, sah](benchmark::State& state) {
+                      time_build(state, n, homework, BuildConfig{}, BuildMode::cold);
+                      state.counters["sah"] = sah;
+                    })
+          ->UseManualTime()
+          ->Unit(benchmark::kMillisecond);
+    for (const std::string& name : traversals) {
+      const Traversal& traversal = traversal_named(name);
+      require_reference_image(name, n, trace_frame(p->view(), Camera{}, traversal));
+      const TreeCounters counters = tree_counters(*p, traversal);
+      add_benchmark(bench_name("BM_Trace", {{"builder", "homework"},
+                                            {"traversal", name},
+                                            {"slab", "williams"},
+                                            {"n", count(n)}}),
+                    [p, &traversal, counters, sah](benchmark::State& state) {
+                      time_trace(state, *p, traversal);
+                      set_counters(state, counters);
+                      state.counters["sah"] = sah;
+                      state.counters["agreement"] = 1.0;
+                    })
+          ->Unit(benchmark::kMillisecond);
+    }
+
+    for (std::size_t q = 0; q < qualities.size(); ++q) {
+      if (q > 0 && n > others_up_to) continue;
+      const Quality quality = qualities[q];
+      const std::string builder = "embree_" + std::string(embree::quality_name(quality));
+      progress("N = " + count(n) + ": " + builder + "'s tree and its images");
+      auto e = std::make_shared<EmbreeSpheres>(verbose_device, scene.spheres, quality);
+      if (!e->stats()) {
+        std::fprintf(stderr, "bvhlab bench: no statistics in Embree's verbose output\n");
+        std::exit(3);
+      }
+      const embree::TreeStats stats = *e->stats();
+      const double packets =
+          require_agreement(builder + "/rtcIntersect16", n, e->trace_frame_packets(Camera{}), ours);
+      if (n <= builds_up_to)
+        add_benchmark(bench_name("BM_Build", {{"builder", builder}, {"n", count(n)}}),
+                      [&scene, quality, stats, packets](benchmark::State& state) {
+                        time_embree_build(state, timed_device, scene.spheres, quality);
+                        set_embree_counters(state, stats, packets);
+                      })
+            ->UseManualTime()
+            ->Unit(benchmark::kMillisecond);
+      if (q > 0) continue;  // the same tree: its traces are the first quality's
+      const double single =
+          require_agreement(builder + "/rtcIntersect1", n, e->trace_frame(Camera{}), ours);
+      const auto trace_name = [&](std::string_view traversal) {
+        return bench_name("BM_Trace", {{"builder", builder},
+                                       {"traversal", std::string(traversal)},
+                                       {"slab", "embree"},
+                                       {"n", count(n)}});
+      };
+      add_benchmark(trace_name("rtcIntersect1"), [e, stats, single](benchmark::State& state) {
+        time_embree_trace(state, [&](const Camera& c) { return e->trace_frame(c); });
+        set_embree_counters(state, stats, single);
+      })->Unit(benchmark::kMillisecond);
+      add_benchmark(trace_name("rtcIntersect16"), [e, stats, packets](benchmark::State& state) {
+        time_embree_trace(state, [&](const Camera& c) { return e->trace_frame_packets(c); });
+        set_embree_counters(state, stats, packets);
+      })->Unit(benchmark::kMillisecond);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace bvhlab::bench
+
+int main(int argc, char** argv) {
+  return bvhlab::bench::run_experiment(argc, argv, "embree", bvhlab::bench::register_all);
+}

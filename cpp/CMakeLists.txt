@@ -4,6 +4,13 @@ add_library(bvhlab STATIC
   bvhlab/build.cpp
   bvhlab/build_homework.cpp
   bvhlab/build_presort.cpp
+  bvhlab/bvh.cpp
+  bvhlab/build_sah_binned.cpp
+  bvhlab/build_sah_sweep.cpp
+  bvhlab/build_lbvh.cpp
+  bvhlab/wide_bvh.cpp
+  bvhlab/traverse_wide.cpp
+  bvhlab/quality_bvh.cpp
   bvhlab/memory.cpp
   bvhlab/quality.cpp
   bvhlab/scene.cpp

@@ -1,0 +1,32 @@
+#include "bvh.h"
+
+#include <array>
+
+namespace bvhlab {
+
+namespace {
+
+constexpr std::array kBvhBuilders{
+    BvhBuilderInfo{"sah_binned",
+                   "binned SAH (Wald 2007): centroid bins on each axis, best of the three",
+                   build_sah_binned},
+    BvhBuilderInfo{"sah_sweep", "full sweep SAH: every split of each axis' sorted order",
+                   build_sah_sweep},
+    BvhBuilderInfo{"lbvh",
+                   "LBVH (Karras 2012): 30-bit Morton codes, split at the highest differing bit",
+                   build_lbvh},
+};
+
+}  // namespace
+
+std::span<const BvhBuilderInfo> bvh_builders() {
+  return kBvhBuilders;
+}
+
+const BvhBuilderInfo* find_bvh_builder(std::string_view name) {
+  for (const BvhBuilderInfo& b : kBvhBuilders)
+    if (b.name == name) return &b;
+  return nullptr;
+}
+
+}  // namespace bvhlab

@@ -1,0 +1,219 @@
+// Issue 5, items 1 to 3: today's trees beside the homework's. The homework tree (its recursive and
+// split-axis ordered traversals) against binned SAH (Wald 2007), full sweep SAH and LBVH (Karras
+// 2012), each traversed as a binary tree and collapsed into 8-wide nodes (AVX-512, AVX2, scalar):
+// warm build and collapse times, trace time of the image, and each tree's SAH cost, EPO (Aila et
+// al. 2013), shape and tests per ray as counters. Every variant's image is checked first.
+
+#include <memory>
+
+#include "bench/harness.h"
+#include "bench/timed.h"
+#include "bvhlab/bvh.h"
+#include "bvhlab/quality_bvh.h"
+#include "bvhlab/trace_rays.h"
+#include "bvhlab/traverse_bvh.h"
+#include "bvhlab/traverse_wide.h"
+
+namespace bvhlab::bench {
+namespace {
+
+/* One builder's trees over scene_of(n), built once for the trace benchmarks. */
+struct Variant {
+  Bvh bvh;
+  WideBvh wide;
+  std::vector<Sphere> leaf_spheres;
+  BvhQuality quality;
+
+  BvhView view() const { return {bvh.nodes, bvh.prim_ids, leaf_spheres}; }
+  WideView wide_view() const { return {wide.nodes, wide.prim_ids, leaf_spheres}; }
+};
+
+/* A traversal of either kind as two functions of one ray, timed and counted: lambdas that call
+   a traversal through its function pointer, as trace_frame calls a registered one. */
+template <class Trace, class Counted>
+struct RayFns {
+  std::string name;
+  Trace trace;
+  Counted counted;
+};
+template <class Trace, class Counted>
+RayFns(std::string, Trace, Counted) -> RayFns<Trace, Counted>;
+
+using Counters = std::vector<std::pair<std::string, double>>;
+
+Counters quality_counters(const BvhQuality& q, double nodes, double bytes_per_sphere) {
+  return {{"sah_cost", q.sah_cost},
+          {"epo", q.epo},
+          {"epo_stderr", q.epo_stderr},
+          {"nodes", nodes},
+          {"leaves", double(q.leaves)},
+          {"depth", double(q.depth)},
+          {"bytes_per_sphere", bytes_per_sphere}};
+}
+
+template <class Fns>
+Counters cost_counters(const Camera& camera, const Fns& fns) {
+  TraversalStats total;
+  for (int y = 0; y < camera.height; ++y)
+    for (int x = 0; x < camera.width; ++x) fns.counted(camera.primary_ray(x, y), total);
+  const double rays = double(camera.width) * camera.height;
+  return {{"box_tests_per_ray", double(total.box_tests) / rays},
+          {"nodes_visited_per_ray", double(total.nodes_visited) / rays},
+          {"sphere_tests_per_ray", double(total.sphere_tests) / rays}};
+}
+
+void set_all(benchmark::State& state, const Counters& a, const Counters& b = {}) {
+  for (const auto& [k, v] : a) state.counters[k] = v;
+  for (const auto& [k, v] : b) state.counters[k] = v;
+}
+
+/* Verifies the image and registers the timed trace; the cost per ray is measured unless given
+   (the wide node tests all visit the same nodes in the same order). Returns the cost. */
+template <class Fns>
+Counters add_trace(uint64_t n, const std::string& builder, std::shared_ptr<const void> keep,
+                   const Fns& fns, const Counters& quality, Counters cost = {}) {
+  const Camera camera;
+  require_reference_image(builder + " " + fns.name, n, trace_frame_with(camera, fns.trace));
+  if (cost.empty()) cost = cost_counters(camera, fns);
+  add_benchmark(bench_name("BM_Trace", {{"builder", builder},
+                                        {"traversal", fns.name},
+                                        {"slab", "williams"},
+                                        {"n", std::to_string(n)}}),
+                [keep, fns, quality, cost](benchmark::State& state) {
+                  const Camera camera;
+                  for (auto _ : state) {
+                    Frame frame = trace_frame_with(camera, fns.trace);
+                    benchmark::DoNotOptimize(frame.hits.data());
+                    benchmark::ClobberMemory();
+                  }
+                  set_all(state, quality, cost);
+                })
+      ->Unit(benchmark::kMillisecond);
+  return cost;
+}
+
+void add_homework(uint64_t n) {
+  progress("N = " + std::to_string(n) + ": homework tree, images and quality");
+  auto p = std::make_shared<Prepared>(prepare(n, "homework"));
+  const BvhQuality q =
+      bvh_quality(bvh_of_complete_tree(p->tree.nodes, p->leaf_spheres), scene_of(n).spheres);
+  const Counters quality = quality_counters(q, double(2 * n - 1), double(p->tree.bytes()) / n);
+  add_benchmark(
+      bench_name("BM_Build", {{"builder", "homework"}, {"leaf", "1"}, {"n", std::to_string(n)}}),
+      [n, quality](benchmark::State& state) {
+        time_build(state, n, builder_named("homework"), BuildConfig{}, BuildMode::warm);
+        set_all(state, quality);
+      })
+      ->UseManualTime()
+      ->Unit(benchmark::kMillisecond);
+  for (const char* name : {"recursive", "ordered_axis"}) {
+    const Traversal& t = traversal_named(name);
+    const SceneView view = p->view();
+    add_trace(n, "homework", p,
+              RayFns{name, [fn = t.trace, view](const Ray& r) { return fn(view, r); },
+                     [fn = t.trace_counted, view](const Ray& r, TraversalStats& s) {
+                       return fn(view, r, s);
+                     }},
+              quality);
+  }
+}
+
+void add_builder(uint64_t n, const BvhBuilderInfo& builder, const BvhConfig& config,
+                 const std::vector<const WideTraversal*>& wides) {
+  const std::string name(builder.name), leaf = std::to_string(config.max_leaf_size);
+  progress("N = " + std::to_string(n) + ": " + name + " trees, images and quality");
+  const Scene& scene = scene_of(n);
+  std::vector<Aabb> boxes(n);
+  for (uint64_t i = 0; i < n; ++i) boxes[i] = bounds(scene.spheres[i]);
+  auto v = std::make_shared<Variant>();
+  v->bvh = builder.build(boxes, config);
+  v->wide = collapse_to_wide(v->bvh);
+  v->leaf_spheres = bvh_leaf_spheres(v->bvh.prim_ids, scene.spheres);
+  v->quality = bvh_quality(v->bvh, scene.spheres);
+  const Counters binary =
+      quality_counters(v->quality, double(v->bvh.nodes.size()), double(v->bvh.bytes()) / double(n));
+  const Counters wide = quality_counters(v->quality, double(v->wide.nodes.size()),
+                                         double(v->wide.bytes()) / double(n));
+  // Warm: the boxes' and the leaf spheres' buffers are reused; the builder's own allocations
+  // (its Bvh and scratch) are part of what is timed.
+  add_benchmark(
+      bench_name("BM_Build", {{"builder", name}, {"leaf", leaf}, {"n", std::to_string(n)}}),
+      [n, &builder, config, binary](benchmark::State& state) {
+        const Scene& scene = scene_of(n);
+        std::vector<Aabb> boxes(n);
+        std::vector<Sphere> leaf_spheres(n);
+        for (auto _ : state) {
+          state.SetIterationTime(seconds_of([&] {
+            for (uint64_t i = 0; i < n; ++i) boxes[i] = bounds(scene.spheres[i]);
+            const Bvh bvh = builder.build(boxes, config);
+            gather_bvh_spheres(bvh.prim_ids, scene.spheres, leaf_spheres);
+            benchmark::DoNotOptimize(bvh.nodes.data());
+          }));
+          benchmark::ClobberMemory();
+        }
+        set_all(state, binary);
+      })
+      ->UseManualTime()
+      ->Unit(benchmark::kMillisecond);
+  add_benchmark(
+      bench_name("BM_Collapse",
+                 {{"builder", name}, {"leaf", leaf}, {"width", "8"}, {"n", std::to_string(n)}}),
+      [v, wide](benchmark::State& state) {
+        for (auto _ : state) {
+          WideBvh w = collapse_to_wide(v->bvh);
+          benchmark::DoNotOptimize(w.nodes.data());
+        }
+        set_all(state, wide);
+      })
+      ->Unit(benchmark::kMillisecond);
+  const BvhView view = v->view();
+  add_trace(
+      n, name, v,
+      RayFns{"binary", [fn = &trace_bvh_fast, view](const Ray& r) { return fn(view, r); },
+             [view](const Ray& r, TraversalStats& s) { return trace_bvh_counted(view, r, s); }},
+      binary);
+  const WideView wview = v->wide_view();
+  Counters wide_cost;
+  for (const WideTraversal* t : wides) {
+    wide_cost = add_trace(
+        n, name, v,
+        RayFns{std::string(t->name), [fn = t->trace, wview](const Ray& r) { return fn(wview, r); },
+               [fn = t->trace_counted, wview](const Ray& r, TraversalStats& s) {
+                 return fn(wview, r, s);
+               }},
+        wide, wide_cost);
+  }
+}
+
+void register_all(ExperimentArgs& args) {
+  const auto sizes = args.integers("spheres", {10000, 1000000}, 1, Node::kMaxPrims - 1);
+  const auto names = args.words("builders", {"sah_binned", "sah_sweep", "lbvh"});
+  const auto leaves = args.integers("leaf", {4}, 1, BvhConfig::kMaxLeafSize);
+  const auto bins = args.integers("bins", {16}, BvhConfig::kMinBins, BvhConfig::kMaxBins);
+  const auto wide_names = args.words("wide", {"wide8_avx512", "wide8_avx2", "wide8_scalar"});
+  args.reject_unused();
+  std::vector<const WideTraversal*> wides;  // those this CPU lacks are left out
+  for (const std::string& name : wide_names) {
+    const WideTraversal* t = find_wide_traversal(name);
+    if (t == nullptr) usage_error("unknown wide traversal '" + name + "'");
+    if (t->supported()) wides.push_back(t);
+  }
+  std::vector<const BvhBuilderInfo*> builders;
+  for (const std::string& name : names) {
+    builders.push_back(find_bvh_builder(name));
+    if (builders.back() == nullptr) usage_error("unknown builder '" + name + "'");
+  }
+  for (const uint64_t n : sizes) {
+    add_homework(n);
+    for (const BvhBuilderInfo* b : builders)
+      for (const uint64_t leaf : leaves)
+        add_builder(n, *b, {uint32_t(leaf), uint32_t(bins[0])}, wides);
+  }
+}
+
+}  // namespace
+}  // namespace bvhlab::bench
+
+int main(int argc, char** argv) {
+  return bvhlab::bench::run_experiment(argc, argv, "modern_trees", bvhlab::bench::register_all);
+}

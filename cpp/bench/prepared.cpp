@@ -10,13 +10,17 @@
 #include "bvhlab/parallel.h"
 #include "bvhlab/reference.h"
 #include "bvhlab/rng.h"
+#include "bvhlab/scene_family.h"
 
 namespace bvhlab::bench {
 
-const Scene& scene_of(uint64_t n) {
-  static std::map<uint64_t, std::unique_ptr<Scene>> scenes;
-  auto& slot = scenes[n];
-  if (!slot) slot = std::make_unique<Scene>(make_uniform_scene(n));
+const Scene& scene_of(uint64_t n, std::string_view family) {
+  static std::map<std::pair<uint64_t, std::string>, std::unique_ptr<Scene>> scenes;
+  auto& slot = scenes[{n, std::string(family)}];
+  if (slot) return *slot;
+  const SceneFamily* f = find_scene_family(family);
+  if (f == nullptr) usage_error("unknown scene family '" + std::string(family) + "'");
+  slot = std::make_unique<Scene>(make_scene(*f, n));
   return *slot;
 }
 
@@ -26,8 +30,9 @@ void fill_slots(const Scene& scene, std::span<Node> slots, int threads) {
                [&](std::size_t i) { slots[i] = {bounds(spheres[i]), uint32_t(i)}; });
 }
 
-Prepared prepare(uint64_t n, std::string_view builder, const BuildConfig& config) {
-  const Scene& scene = scene_of(n);
+Prepared prepare(uint64_t n, std::string_view builder, const BuildConfig& config,
+                 std::string_view family) {
+  const Scene& scene = scene_of(n, family);
   Prepared p{Scene{{}, scene.seed}, CompleteTree{Buffer<Node>(n)}, {}};
   fill_slots(scene, p.tree.nodes);
   builder_named(builder).build(p.tree.nodes, config);
@@ -35,10 +40,11 @@ Prepared prepare(uint64_t n, std::string_view builder, const BuildConfig& config
   return p;
 }
 
-const ReferenceImage& reference_image(uint64_t n) {
-  static std::map<uint64_t, ReferenceImage> images;
-  if (const auto it = images.find(n); it != images.end()) return it->second;
-  const Prepared p = prepare(n, "homework");
+const ReferenceImage& reference_image(uint64_t n, std::string_view family) {
+  static std::map<std::pair<uint64_t, std::string>, ReferenceImage> images;
+  const std::pair<uint64_t, std::string> key{n, std::string(family)};
+  if (const auto it = images.find(key); it != images.end()) return it->second;
+  const Prepared p = prepare(n, "homework", {}, family);
   const Camera camera;
   const Frame frame = trace_frame(p.view(), camera, traversal_named("recursive"));
   // Spot-check pixels spread over the image against double-precision brute force: a budget of
@@ -46,7 +52,7 @@ const ReferenceImage& reference_image(uint64_t n) {
   // compare whole images with brute force; this guards the reference at sizes they cannot reach.
   const std::size_t pixels = frame.hits.size();
   const std::size_t samples = std::clamp<std::size_t>(std::size_t(3e7 / double(n)), 16, pixels);
-  const std::span<const Sphere> spheres = scene_of(n).spheres;
+  const std::span<const Sphere> spheres = scene_of(n, family).spheres;
   SplitMix64 rng(n);
   for (std::size_t s = 0; s < samples; ++s) {
     const std::size_t i = std::min(pixels - 1, s * pixels / samples + rng.next() % (pixels / samples));
@@ -61,18 +67,19 @@ const ReferenceImage& reference_image(uint64_t n) {
       std::exit(3);
     }
   }
-  return images[n] = {checksum(frame.hits), hit_pixels(frame.hits)};
+  return images[key] = {checksum(frame.hits), hit_pixels(frame.hits)};
 }
 
-void require_reference_image(std::string_view variant, uint64_t n, const Frame& frame) {
-  const ReferenceImage& ref = reference_image(n);
+void require_reference_image(std::string_view variant, uint64_t n, const Frame& frame,
+                             std::string_view family) {
+  const ReferenceImage& ref = reference_image(n, family);
   const uint64_t sum = checksum(frame.hits), hits = hit_pixels(frame.hits);
   if (sum == ref.checksum && hits == ref.hit_pixels) return;
   std::fprintf(stderr,
-               "bvhlab bench: %.*s gives another image than the reference at N=%llu (checksum "
+               "bvhlab bench: %.*s gives another image than the reference at N=%llu, scene %.*s (checksum "
                "%llu, hit pixels %llu; reference %llu, %llu): not timed\n",
-               int(variant.size()), variant.data(), (unsigned long long)n,
-               (unsigned long long)sum, (unsigned long long)hits,
+               int(variant.size()), variant.data(), (unsigned long long)n, int(family.size()),
+               family.data(), (unsigned long long)sum, (unsigned long long)hits,
                (unsigned long long)ref.checksum, (unsigned long long)ref.hit_pixels);
   std::exit(3);
 }

@@ -21,14 +21,16 @@ struct Prepared {
   SceneView view() const { return {tree.nodes, leaf_spheres}; }
 };
 
-/* The homework's scene of n spheres (default seed), made once per n. */
-const Scene& scene_of(uint64_t n);
+/* The scene of n spheres of a family (scene_family.h; the default seed), made once per (n,
+   family). Every function here takes the family last, the homework's "uniform" by default. */
+const Scene& scene_of(uint64_t n, std::string_view family = "uniform");
 
 /* The boxes of a scene's spheres, in scene order: every builder's input. */
 void fill_slots(const Scene& scene, std::span<Node> slots, int threads = 1);
 
-/* Builds `builder` over scene_of(n); not cached. */
-Prepared prepare(uint64_t n, std::string_view builder, const BuildConfig& config = {});
+/* Builds `builder` over scene_of(n, family); not cached. */
+Prepared prepare(uint64_t n, std::string_view builder, const BuildConfig& config = {},
+                 std::string_view family = "uniform");
 
 /* The checksum and hit count of the reference image at n: the homework tree, recursive traversal
    and Williams test, itself checked against double-precision brute force on a sample of pixels.
@@ -37,11 +39,12 @@ struct ReferenceImage {
   uint64_t checksum;
   uint64_t hit_pixels;
 };
-const ReferenceImage& reference_image(uint64_t n);
+const ReferenceImage& reference_image(uint64_t n, std::string_view family = "uniform");
 
 /* Exits with status 3, naming `variant`, unless `frame` is the reference image of n: a variant
    that gives another image is never timed. */
-void require_reference_image(std::string_view variant, uint64_t n, const Frame& frame);
+void require_reference_image(std::string_view variant, uint64_t n, const Frame& frame,
+                             std::string_view family = "uniform");
 
 /* The named builder and traversal, or a usage error naming the unknown one. */
 const BuilderInfo& builder_named(std::string_view name);

@@ -44,8 +44,8 @@ double build_once(const Scene& scene, const BuilderInfo& builder, const BuildCon
 }  // namespace
 
 void time_build(benchmark::State& state, uint64_t n, const BuilderInfo& builder,
-                const BuildConfig& config, BuildMode mode) {
-  const Scene& scene = scene_of(n);
+                const BuildConfig& config, BuildMode mode, std::string_view family) {
+  const Scene& scene = scene_of(n, family);
   Buffer<Node> slots(n);
   Buffer<Sphere> leaf_spheres(n);
   for (auto _ : state) {

@@ -22,7 +22,7 @@ BuildMode build_mode_named(std::string_view name);
 /* Times the preprocessing: the spheres' boxes into the slots, the build, and the gather of the
    spheres into leaf order, on config.threads threads. The scene is made beforehand, untimed. */
 void time_build(benchmark::State& state, uint64_t n, const BuilderInfo& builder,
-                const BuildConfig& config, BuildMode mode);
+                const BuildConfig& config, BuildMode mode, std::string_view family = "uniform");
 
 /* Times tracing the whole image. */
 void time_trace(benchmark::State& state, const Prepared& prepared, const Traversal& traversal,

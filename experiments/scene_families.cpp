@@ -1,0 +1,115 @@
+// The homework's last paragraph: "for more 'realistic' ray-tracing problems, a good structure
+// (that is, better than the one I used) could certainly pay off many times over." On each scene
+// family (uniform, and the clustered, mixed-radii and ground scenes where median splits are
+// known to struggle), the homework tree against SAH and LBVH trees collapsed to 8-wide nodes:
+// the cold build of everything a trace needs, and the trace of one image. The analysis turns
+// the two into break-even: how many images (samples per pixel) pay for the better build.
+
+#include <memory>
+
+#include "bench/harness.h"
+#include "bench/timed.h"
+#include "bvhlab/bvh.h"
+#include "bvhlab/trace_rays.h"
+#include "bvhlab/traverse_bvh.h"
+#include "bvhlab/traverse_wide.h"
+
+namespace bvhlab::bench {
+namespace {
+
+/* Everything an 8-wide trace needs, from the scene's spheres. */
+struct WideScene {
+  WideBvh wide;
+  std::vector<Sphere> leaf_spheres;
+
+  WideView view() const { return {wide.nodes, wide.prim_ids, leaf_spheres}; }
+};
+
+WideScene build_wide(const Scene& scene, const BvhBuilderInfo& builder) {
+  std::vector<Aabb> boxes(scene.spheres.size());
+  for (std::size_t i = 0; i < boxes.size(); ++i) boxes[i] = bounds(scene.spheres[i]);
+  const Bvh bvh = builder.build(boxes, BvhConfig{});
+  WideScene w{collapse_to_wide(bvh), {}};
+  w.leaf_spheres = bvh_leaf_spheres(w.wide.prim_ids, scene.spheres);
+  return w;
+}
+
+std::string fields_name(std::string_view base, const std::string& builder,
+                        const std::string& traversal, const std::string& family, uint64_t n) {
+  if (traversal.empty())
+    return bench_name(base, {{"builder", builder}, {"scene", family}, {"n", std::to_string(n)}});
+  return bench_name(base, {{"builder", builder}, {"traversal", traversal}, {"slab", "williams"},
+                           {"scene", family}, {"n", std::to_string(n)}});
+}
+
+void add_homework(uint64_t n, const std::string& family) {
+  auto p = std::make_shared<Prepared>(prepare(n, "homework", {}, family));
+  const Traversal& traversal = traversal_named("ordered_axis");
+  require_reference_image("homework/ordered_axis", n, trace_frame(p->view(), Camera{}, traversal),
+                          family);
+  add_benchmark(fields_name("BM_Build", "homework", "", family, n),
+                [n, family](benchmark::State& state) {
+                  time_build(state, n, builder_named("homework"), {}, BuildMode::cold, family);
+                })
+      ->UseManualTime()
+      ->Unit(benchmark::kMillisecond);
+  add_benchmark(fields_name("BM_Trace", "homework", "ordered_axis", family, n),
+                [p, &traversal](benchmark::State& state) { time_trace(state, *p, traversal); })
+      ->Unit(benchmark::kMillisecond);
+}
+
+void add_wide(uint64_t n, const std::string& family, const BvhBuilderInfo& builder) {
+  const std::string name(builder.name);
+  const WideTraversal& wide = fastest_wide_traversal();
+  auto w = std::make_shared<WideScene>(build_wide(scene_of(n, family), builder));
+  const auto trace = [w, fn = wide.trace](const Ray& r) { return fn(w->view(), r); };
+  require_reference_image(name + "/" + std::string(wide.name), n,
+                          trace_frame_with(Camera{}, trace), family);
+  add_benchmark(fields_name("BM_Build", name, "", family, n),
+                [n, family, &builder](benchmark::State& state) {
+                  const Scene& scene = scene_of(n, family);
+                  for (auto _ : state) {
+                    WideScene built;
+                    state.SetIterationTime(seconds_of([&] { built = build_wide(scene, builder); }));
+                    benchmark::DoNotOptimize(built.wide.nodes.data());
+                  }
+                })
+      ->UseManualTime()
+      ->Unit(benchmark::kMillisecond);
+  add_benchmark(fields_name("BM_Trace", name, "wide8", family, n),
+                [trace](benchmark::State& state) {
+                  for (auto _ : state) {
+                    Frame frame = trace_frame_with(Camera{}, trace);
+                    benchmark::DoNotOptimize(frame.hits.data());
+                    benchmark::ClobberMemory();
+                  }
+                })
+      ->Unit(benchmark::kMillisecond);
+}
+
+void register_all(ExperimentArgs& args) {
+  const auto sizes = args.integers("spheres", {1000000}, 1, Node::kMaxPrims - 1);
+  const auto families = args.words("scenes", {"uniform", "clustered", "mixed_radii", "ground"});
+  const auto names = args.words("builders", {"sah_binned", "lbvh"});
+  args.reject_unused();
+  std::vector<const BvhBuilderInfo*> builders;
+  for (const std::string& name : names) {
+    builders.push_back(find_bvh_builder(name));
+    if (builders.back() == nullptr) usage_error("unknown BVH builder '" + name + "'");
+  }
+  for (const std::string& family : families) scene_of(1, family);  // known names only
+  for (const uint64_t n : sizes) {
+    for (const std::string& family : families) {
+      progress("N = " + std::to_string(n) + ", " + family + ": every tree's image");
+      add_homework(n, family);
+      for (const BvhBuilderInfo* b : builders) add_wide(n, family, *b);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace bvhlab::bench
+
+int main(int argc, char** argv) {
+  return bvhlab::bench::run_experiment(argc, argv, "scene_families", bvhlab::bench::register_all);
+}

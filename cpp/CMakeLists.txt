@@ -33,8 +33,10 @@ target_link_libraries(bvhlab_tests PRIVATE bvhlab_image GTest::gtest_main)
 include(GoogleTest)
 gtest_discover_tests(bvhlab_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(bvhlab-render tools/bvhlab_render.cpp tools/options.cpp tools/render_request.cpp)
-target_link_libraries(bvhlab-render PRIVATE bvhlab_image)
 
 add_subdirectory(bench)
 add_subdirectory(embree)
+
+add_executable(bvhlab-render tools/bvhlab_render.cpp tools/accel.cpp tools/options.cpp
+               tools/render_request.cpp)
+target_link_libraries(bvhlab-render PRIVATE bvhlab_image bvhlab_embree)

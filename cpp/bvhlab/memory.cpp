@@ -4,8 +4,6 @@
 #include <string>
 
 #include "hit.h"
-#include "node.h"
-#include "sphere.h"
 
 namespace bvhlab {
 
@@ -21,10 +19,11 @@ std::optional<uint64_t> proc_field_bytes(const char* path, const std::string& ke
 
 }  // namespace
 
-uint64_t estimate_render_bytes(uint64_t n, int width, int height, bool counted) {
+uint64_t estimate_render_bytes(uint64_t n, uint64_t bytes_per_sphere, int width, int height,
+                               bool counted) {
   const uint64_t pixels = uint64_t(width) * uint64_t(height);
   const uint64_t per_pixel = sizeof(Hit) + (counted ? sizeof(TraversalStats) + 4 : 0) + 4;
-  return n * (sizeof(Sphere) + sizeof(Node)) + pixels * per_pixel;
+  return n * bytes_per_sphere + pixels * per_pixel;
 }
 
 std::optional<uint64_t> available_memory_bytes() {

@@ -6,9 +6,13 @@
 
 namespace bvhlab {
 
-/* Bytes that tracing n spheres at width x height needs: the tree's slots, the spheres in leaf
-   order (the scene is made on the fly, never held whole) and the frame. */
-uint64_t estimate_render_bytes(uint64_t n, int width, int height, bool counted);
+/* What the homework's tree costs a sphere when rendering: its slot and its sphere in leaf order
+   (the scene is made on the fly, never held whole). */
+inline constexpr uint64_t kCompleteTreeBytesPerSphere = 44;
+
+/* Bytes that tracing n spheres at width x height needs, for a structure of that cost a sphere. */
+uint64_t estimate_render_bytes(uint64_t n, uint64_t bytes_per_sphere, int width, int height,
+                               bool counted);
 
 /* MemAvailable from /proc/meminfo, if readable. */
 std::optional<uint64_t> available_memory_bytes();

@@ -3,6 +3,7 @@
 // two calls run side by side. Results never depend on the thread count.
 
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <thread>
 #include <vector>
@@ -20,6 +21,20 @@ void parallel_for(std::size_t n, int threads, Fn&& fn) {
   std::vector<std::jthread> pool;
   for (std::size_t c = 1; c < chunks; ++c) pool.emplace_back(run, c);
   run(0);
+}
+
+/* Calls fn(i) for i in [0, n) on `threads` threads, each taking the next i when it is done with
+   one: for items of uneven cost, like the rows of an image. */
+template <class Fn>
+void parallel_for_each(std::size_t n, int threads, Fn&& fn) {
+  std::atomic<std::size_t> next{0};
+  const auto worker = [&] {
+    for (std::size_t i = next++; i < n; i = next++) fn(i);
+  };
+  std::vector<std::jthread> pool;
+  for (std::size_t t = 1; t < std::min(std::size_t(std::max(threads, 1)), n); ++t)
+    pool.emplace_back(worker);
+  worker();
 }
 
 /* a() on a new thread and b() on this one, if `parallel`; otherwise one after the other. */

@@ -1,34 +1,18 @@
 #include "trace.h"
 
+#include "parallel.h"
+
 #include <algorithm>
-#include <atomic>
-#include <thread>
 
 namespace bvhlab {
-
-namespace {
-
-/* Runs row(y) for every row on `threads` threads; rows are claimed one at a time. */
-template <class RowFn>
-void for_each_row(int height, int threads, RowFn row) {
-  std::atomic<int> next{0};
-  auto worker = [&] {
-    for (int y = next++; y < height; y = next++) row(y);
-  };
-  std::vector<std::jthread> pool;
-  for (int i = 1; i < std::min(threads, height); ++i) pool.emplace_back(worker);
-  worker();
-}
-
-}  // namespace
 
 Frame trace_frame(const SceneView& scene, const Camera& camera, const Traversal& traversal,
                   int threads) {
   Frame frame{camera.width, camera.height,
               std::vector<Hit>(std::size_t(camera.width) * camera.height)};
-  for_each_row(camera.height, threads, [&](int y) {
-    Hit* row = frame.hits.data() + std::size_t(y) * camera.width;
-    for (int x = 0; x < camera.width; ++x) row[x] = traversal.trace(scene, camera.primary_ray(x, y));
+  parallel_for_each(std::size_t(camera.height), threads, [&](std::size_t y) {
+    Hit* row = frame.hits.data() + y * camera.width;
+    for (int x = 0; x < camera.width; ++x) row[x] = traversal.trace(scene, camera.primary_ray(x, int(y)));
   });
   return frame;
 }
@@ -38,10 +22,10 @@ Frame trace_frame_counted(const SceneView& scene, const Camera& camera,
   const std::size_t pixels = std::size_t(camera.width) * camera.height;
   Frame frame{camera.width, camera.height, std::vector<Hit>(pixels)};
   std::vector<TraversalStats> per_pixel(pixels);
-  for_each_row(camera.height, threads, [&](int y) {
+  parallel_for_each(std::size_t(camera.height), threads, [&](std::size_t y) {
     for (int x = 0; x < camera.width; ++x) {
-      const std::size_t i = std::size_t(y) * camera.width + x;
-      frame.hits[i] = traversal.trace_counted(scene, camera.primary_ray(x, y), per_pixel[i]);
+      const std::size_t i = y * camera.width + x;
+      frame.hits[i] = traversal.trace_counted(scene, camera.primary_ray(x, int(y)), per_pixel[i]);
     }
   });
   cost.box_tests.resize(pixels);

@@ -1,22 +1,24 @@
 #pragma once
 // An image from any per-ray function: trace_frame's loop (one primary ray a pixel, row by row
-// from the top, one thread) for traversals outside traverse.h's registry.
+// from the top, rows handed to `threads` threads in turn) for traversals outside traverse.h's
+// registry.
 
 #include <cstddef>
 
 #include "camera.h"
+#include "parallel.h"
 #include "trace.h"
 
 namespace bvhlab {
 
 template <class TraceRay>
-Frame trace_frame_with(const Camera& camera, TraceRay&& trace_ray) {
+Frame trace_frame_with(const Camera& camera, TraceRay&& trace_ray, int threads = 1) {
   Frame frame{camera.width, camera.height,
               std::vector<Hit>(std::size_t(camera.width) * camera.height)};
-  for (int y = 0; y < camera.height; ++y) {
-    Hit* row = frame.hits.data() + std::size_t(y) * camera.width;
-    for (int x = 0; x < camera.width; ++x) row[x] = trace_ray(camera.primary_ray(x, y));
-  }
+  parallel_for_each(std::size_t(camera.height), threads, [&](std::size_t y) {
+    Hit* row = frame.hits.data() + y * camera.width;
+    for (int x = 0; x < camera.width; ++x) row[x] = trace_ray(camera.primary_ray(x, int(y)));
+  });
   return frame;
 }
 

@@ -44,7 +44,32 @@ def test_every_builder_and_traversal_gives_the_same_image(builder: str, traversa
     assert json.loads(result.stdout)["checksum"] == 3728103
 
 
+@pytest.mark.parametrize("args", [
+    ["--builder", "sah_binned"], ["--builder", "sah_sweep", "--traversal", "binary"],
+    ["--builder", "lbvh", "--traversal", "wide8_scalar", "--leaf-size", "1"],
+    ["--builder", "sah_binned", "--bins", "8", "--leaf-size", "16"],
+    ["--embree"], ["--embree", "--traversal", "rtcIntersect16"],
+])
+def test_explicit_bvhs_and_embree_give_the_same_image(args: list[str]) -> None:
+    result = render("--spheres", "100", "--threads", "2", *args)
+    assert result.returncode == 0, result.stderr
+    assert json.loads(result.stdout)["checksum"] == 3728103
+
+
+def test_list_names_everything_a_script_can_sweep() -> None:
+    listed = json.loads(render("--list").stdout)
+    assert {"uniform", "clustered", "mixed_radii", "ground"} <= set(listed["scenes"])
+    assert {"homework", "sah_binned", "sah_sweep", "lbvh"} <= set(listed["builders"])
+    assert "recursive" in listed["traversals"] and "wide8" in listed["bvh_traversals"]
+    assert listed["embree_traversals"] == ["rtcIntersect1", "rtcIntersect16"]
+
+
 @pytest.mark.parametrize("args, words", [
+    (["--builder", "sah_binned", "--traversal", "recursive"], "unknown --traversal 'recursive'"),
+    (["--embree", "--traversal", "stack"], "unknown --traversal 'stack'"),
+    (["--builder", "lbvh", "--hierarchy", "t.png"], "draws the homework's tree"),
+    (["--leaf-size", "17"], "--leaf-size must be from 1 to 16"),
+    (["--scene", "nope"], "unknown --scene 'nope'"),
     (["--bogus"], "unknown option '--bogus'"),
     (["--spheres"], "'--spheres' needs a value"),
     (["--spheres", "0"], "--spheres must be from 1"),

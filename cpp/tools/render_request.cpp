@@ -8,6 +8,7 @@
 
 #include "bvhlab/json.h"
 #include "bvhlab/memory.h"
+#include "bvhlab/traverse_wide.h"
 #include "bvhlab/tuned.h"
 
 namespace bvhlab::cli {
@@ -23,8 +24,18 @@ std::string join(const std::vector<std::string_view>& names) {
 std::vector<std::string_view> builder_names() {
   std::vector<std::string_view> names;
   for (const BuilderInfo& b : builders()) names.push_back(b.name);
+  for (const BvhBuilderInfo& b : bvh_builders()) names.push_back(b.name);
   return names;
 }
+
+/* The explicit BVH's traversals: binary, and 8-wide with the fastest node test or a named one. */
+std::vector<std::string_view> bvh_traversal_names() {
+  std::vector<std::string_view> names{"binary", "wide8"};
+  for (const WideTraversal& w : wide_traversals()) names.push_back(w.name);
+  return names;
+}
+
+const std::vector<std::string_view> kEmbreeTraversals{"rtcIntersect1", "rtcIntersect16"};
 
 std::vector<std::string_view> scene_names() {
   std::vector<std::string_view> names;
@@ -71,6 +82,15 @@ std::string json_names(const std::vector<std::string_view>& names) {
   return out + "]";
 }
 
+/* Peak bytes a sphere while building, by structure: the homework tree's slot and leaf sphere;
+   a BVH's input boxes, nodes (up to two a sphere with leaves of one), ids, leaf spheres and
+   8-wide copy; Embree's scene copy and its own tree, allowed generously. */
+uint64_t bytes_per_sphere(const RenderRequest& r) {
+  if (r.embree) return 16 + 112;
+  if (r.bvh_builder != nullptr) return 24 + 64 + 4 + 16 + 40;
+  return kCompleteTreeBytesPerSphere;
+}
+
 }  // namespace
 
 Options render_options() {
@@ -81,11 +101,17 @@ Options render_options() {
   o.value("width", "512", "image width in pixels");
   o.value("height", "512", "image height in pixels");
   o.value("builder", std::string(builders().front().name), "tree builder: " + join(builder_names()));
+  o.value("leaf-size", "4", "most spheres a leaf of an explicit BVH holds, 1 to 16");
+  o.value("bins", "16", "binned SAH's bins per axis, 8 to 32");
+  o.flag("embree", "trace the same scene with Intel Embree instead (one build thread)");
   const auto tuned = tuned_cutoff();
   o.value("cutoff", std::to_string(tuned ? tuned->cutoff : kDefaultCutoff),
           "insertion-sort breakpoint, 1 to 1024" +
               (tuned ? " (tuned: " + tuned->source.string() + ")" : std::string()));
-  o.value("traversal", std::string(kDefaultTraversal), "traversal: " + join(traversal_names()));
+  o.value("traversal", "", "traversal: " + join(traversal_names()) + " for the homework's tree (default " +
+                               std::string(kDefaultTraversal) + "); " + join(bvh_traversal_names()) +
+                               " for an explicit BVH (default wide8); " + join(kEmbreeTraversals) +
+                               " with --embree");
   o.value("slab", std::string(kDefaultSlab), "box test: " + join(slab_names()));
   o.value("threads", "1", "threads for the build and the trace (the same image for any count)");
   o.value("out", "", "shaded render to write (.png)");
@@ -101,30 +127,51 @@ Options render_options() {
 RenderRequest render_request(const Options& opt) {
   require_known("scene", opt.text("scene"), scene_names());
   require_known("builder", opt.text("builder"), builder_names());
-  require_known("traversal", opt.text("traversal"), traversal_names());
   require_known("slab", opt.text("slab"), slab_names());
   RenderRequest r;
+  r.builder_name = opt.text("builder");
+  r.builder = find_builder(r.builder_name);
+  r.bvh_builder = find_bvh_builder(r.builder_name);
+  r.embree = opt.given("embree");
+  r.traversal = opt.text("traversal");
+  if (r.embree) {
+    r.builder = nullptr, r.bvh_builder = nullptr, r.builder_name = "embree";
+    if (r.traversal.empty()) r.traversal = kEmbreeTraversals.front();
+    require_known("traversal", r.traversal, kEmbreeTraversals);
+  } else if (r.bvh_builder != nullptr) {
+    if (r.traversal.empty()) r.traversal = "wide8";
+    require_known("traversal", r.traversal, bvh_traversal_names());
+    if (r.traversal != "binary" && r.traversal != "wide8" &&
+        !find_wide_traversal(r.traversal)->supported())
+      throw UsageError("--traversal " + r.traversal + " needs an instruction set this CPU lacks");
+  } else {
+    if (r.traversal.empty()) r.traversal = kDefaultTraversal;
+    require_known("traversal", r.traversal, traversal_names());
+  }
+  r.slab = opt.text("slab");
+  r.bvh_config.max_leaf_size = uint32_t(opt.integer("leaf-size", 1, BvhConfig::kMaxLeafSize));
+  r.bvh_config.bins = uint32_t(opt.integer("bins", BvhConfig::kMinBins, BvhConfig::kMaxBins));
   r.scene = find_scene_family(opt.text("scene"));
   r.spheres = opt.integer("spheres", 1, Node::kMaxPrims - 1);
   r.seed = opt.integer("seed", 0, UINT64_MAX);
   r.camera = Camera{int(opt.integer("width", 1, 16384)), int(opt.integer("height", 1, 16384))};
-  r.builder = find_builder(opt.text("builder"));
   r.threads = int(opt.integer("threads", 1, 256));
   r.config = BuildConfig{opt.integer("cutoff", 1, kMaxCutoff), r.threads};
   r.cutoff_from = opt.given("cutoff") ? "option" : tuned_cutoff() ? "tuned" : "default";
-  r.traversal = find_traversal(opt.text("traversal"), opt.text("slab"));
-  r.counts = !opt.given("no-counts");
+  r.counts = !opt.given("no-counts") && !r.embree;
   r.out = opt.text("out");
   r.heatmap = opt.text("heatmap");
   r.hierarchy = opt.text("hierarchy");
   r.levels = depth_list(opt.text("levels"));
   if (!r.counts && !r.heatmap.empty())
-    throw UsageError("--heatmap needs the counting trace that --no-counts skips");
+    throw UsageError("--heatmap needs a counting trace, which --no-counts and --embree lack");
+  if (r.builder == nullptr && !r.hierarchy.empty())
+    throw UsageError("--hierarchy draws the homework's tree, not " + r.builder_name + "'s");
   check_writable("out", r.out);
   check_writable("heatmap", r.heatmap);
   check_writable("hierarchy", r.hierarchy);
   const uint64_t needed =
-      estimate_render_bytes(r.spheres, r.camera.width, r.camera.height, r.counts);
+      estimate_render_bytes(r.spheres, bytes_per_sphere(r), r.camera.width, r.camera.height, r.counts);
   const auto available = available_memory_bytes();
   if (available && needed > *available)
     throw UsageError("--spheres " + std::to_string(r.spheres) + " needs about " +
@@ -136,6 +183,8 @@ RenderRequest render_request(const Options& opt) {
 std::string list_json() {
   return "{\"scenes\": " + json_names(scene_names()) + ", \"builders\": " +
          json_names(builder_names()) + ", \"traversals\": " + json_names(traversal_names()) +
+         ", \"bvh_traversals\": " + json_names(bvh_traversal_names()) +
+         ", \"embree_traversals\": " + json_names(kEmbreeTraversals) +
          ", \"slabs\": " + json_names(slab_names()) + "}";
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "bvhlab/build.h"
+#include "bvhlab/bvh.h"
 #include "bvhlab/camera.h"
 #include "bvhlab/scene_family.h"
 #include "bvhlab/traverse.h"
@@ -18,10 +19,15 @@ struct RenderRequest {
   uint64_t spheres;
   uint64_t seed;
   Camera camera;
-  const BuilderInfo* builder;
+  std::string builder_name;
+  const BuilderInfo* builder = nullptr;         /* the homework's tree and its variants, or */
+  const BvhBuilderInfo* bvh_builder = nullptr;  /* an explicit BVH, or */
+  bool embree = false;                          /* Intel Embree */
   BuildConfig config;
+  BvhConfig bvh_config;
   std::string cutoff_from;  /* "option", "tuned" or "default" */
-  const Traversal* traversal;
+  std::string traversal;    /* a name of traverse.h's, binary or wide8*, or rtcIntersect1/16 */
+  std::string slab;
   int threads;
   bool counts;
   std::string out, heatmap, hierarchy;

@@ -20,7 +20,12 @@ def test_every_claim_has_a_verdict_and_a_sentence():
     assert by["a"].verdict == stats.REFUTED  # tracing dominates, as the homework found
     assert by["b"].verdict == stats.SUPPORTED
     assert by["f"].verdict == stats.SUPPORTED  # the fixture's stack is 10% faster
-    assert by["i"].verdict == stats.UNTESTED
+    assert by["i"].verdict == stats.SUPPORTED  # scene_families: sah_binned pays off everywhere
+    frames = _frames()
+    frames["scene_families"] = None
+    assert claims.evaluate(frames)[8].verdict == stats.SUPPORTED  # from modern_trees
+    frames["modern_trees"] = None
+    assert claims.evaluate(frames)[8].verdict == stats.UNTESTED
 
 
 def test_missing_experiments_are_not_tested():

@@ -139,7 +139,48 @@ def claim_g(frames: Frames) -> Claim:
                  thin.lo, thin.hi, sentence, exps)
 
 
+REALISTIC_SPP = 64  # samples per pixel a realistic image takes, at most, for (i)
+
+
+def _claim_i_measured(frames: Frames) -> Claim | None:
+    """(i) from the break-even of scene_families, else of modern_trees (uniform only)."""
+    from analysis import table_break_even as tb
+    if frames.get("scene_families") is not None:
+        exps, t = ("scene_families",), tb.table(frames["scene_families"])
+        source = "scene_families (cold builds)"
+    elif frames.get("modern_trees") is not None:
+        exps, t = ("modern_trees",), tb.table(tb.from_modern_trees(frames["modern_trees"]))
+        source = "modern_trees (the uniform scene only; build + collapse for wide trees)"
+    else:
+        return None
+    per, parts, first = [], [], None
+    for scene, at in tb.largest(t).items():
+        ok = at[at["trace_ratio_hi"] < 1]
+        best = ok.loc[ok["k_star"].idxmin()] if len(ok) else at.loc[at["trace_ratio"].idxmin()]
+        first = first if first is not None else (scene, best)
+        if len(ok) and best.k_star <= REALISTIC_SPP:
+            per.append(stats.SUPPORTED)
+            k = "the first image" if best.k_star <= 1 else f"k >= {fmt.sig(best.k_star, 2)} spp"
+            parts.append(f"{scene}: {best.builder} pays off at {k}")
+        elif len(ok):
+            per.append(stats.REFUTED)
+            parts.append(f"{scene}: only after {fmt.sig(best.k_star, 2)} spp ({best.builder})")
+        else:
+            per.append(stats.REFUTED if at["trace_ratio_lo"].min() > 1 else stats.UNCLEAR)
+            parts.append(f"{scene}: no better builder traces distinguishably faster")
+    scene, r = first
+    sentence = (f"From {source}, at each family's largest N, the better builder that pays off "
+                f"soonest: {'; '.join(parts)} (k* = (B_x − B_homework) / (T_homework − T_x) "
+                f"images; 'realistic' taken as at most {REALISTIC_SPP} samples per pixel, and "
+                "k images of primary rays as k times one).")
+    return Claim("i", HYPOTHESES["i"], stats.combine(per),
+                 f"{r.builder} ÷ homework trace, {scene}, N = {fmt.count(r.n)}", r.trace_ratio,
+                 r.trace_ratio_lo, r.trace_ratio_hi, sentence, exps)
+
+
 def claim_i(frames: Frames) -> Claim:
+    if (measured := _claim_i_measured(frames)) is not None:
+        return measured
     exps = ("split_axis",)
     better = sorted({b for df in frames.values() if df is not None and "builder" in df
                      for b in set(df["builder"].dropna()) - KNOWN_BUILDERS})

@@ -32,7 +32,15 @@ REQUIRED: dict[str, list[tuple[str, dict]]] = {
                    ("BM_Trace", {"builder": "homework"}), ("BM_Trace", {"builder": "longest_axis"})],
     "slab_test": [("BM_SlabBatch", {"slab": "williams"}), ("BM_Trace", {"slab": "williams"})],
     "traversal": [("BM_Trace", {"traversal": "recursive"})],
+    "embree": [("BM_Build", {"builder": "embree_medium"}), ("BM_Build", {"builder": "homework"}),
+               ("BM_Trace", {"builder": "embree_medium"}), ("BM_Trace", {"builder": "homework"})],
+    "modern_trees": [("BM_Build", {"builder": "homework"}), ("BM_Trace", {"builder": "homework"})],
+    "threads": [("BM_Build", {"threads": 1}), ("BM_Trace", {"threads": 1})],
+    "scene_families": [("BM_Build", {"builder": "homework"}), ("BM_Trace", {"builder": "homework"})],
 }
+# Experiments whose configurations are nested (each builder has its own traversals, leaf size,
+# box test): the grid checked is every configuration at every N of its family.
+NESTED = {"embree", "modern_trees", "scene_families"}
 # Families of one file that must cover the same values of these fields.
 MATCHED: dict[str, tuple[str, str, tuple[str, ...]]] = {
     "homework_table": ("BM_Build", "BM_Trace", ("n",)),
@@ -177,17 +185,33 @@ def _missing_name(template: str, values: dict) -> str:
     return "/".join([family] + [f"{k}:{v}" for k, v in fields.items()])
 
 
-def _check_grid(path: Path, df: pd.DataFrame) -> None:
-    """Within a family every combination of the fields that vary must be present."""
+def _configurations(group: pd.DataFrame, fields: dict) -> pd.DataFrame:
+    """One column `config` naming each row's fields other than n, for a nested grid."""
+    others = [k for k in fields if k != "n"]
+    out = group.copy()
+    out["config"] = out[others].astype(str).agg("/".join, axis=1) if others else ""
+    return out
+
+
+def _check_grid(path: Path, df: pd.DataFrame, nested: bool = False) -> None:
+    """Within a family every combination of the fields that vary must be present; in a nested
+    experiment, every configuration at every N."""
     for family, group in df.groupby("family", sort=False):
         _, fields = parse_name(group["name"].iloc[0])
+        if nested and "n" in fields:
+            group = _configurations(group, fields)
+            fields = {"config": "", "n": 0}
         varying = [k for k in fields if group[k].nunique() > 1]
         if not varying:
             continue
         have = set(map(tuple, group[varying].drop_duplicates().itertuples(index=False)))
         for combo in itertools.product(*(sorted(group[k].unique(), key=str) for k in varying)):
             if combo not in have:
-                missing = _missing_name(group["name"].iloc[0], dict(zip(varying, combo)))
+                values = dict(zip(varying, combo))
+                template = group["name"].iloc[0]
+                if "config" in values:
+                    template = group.loc[group["config"] == values.pop("config"), "name"].iloc[0]
+                missing = _missing_name(template, values)
                 raise LoadError(f"{path}: benchmark {missing} missing")
 
 
@@ -231,7 +255,7 @@ def load_file(path: Path, experiment: str | None = None, profile: str | None = N
         raise LoadError(f"{path}: no benchmark repetitions in the file")
     df = pd.DataFrame(rows)
     _check_repetitions(path, df)
-    _check_grid(path, df)
+    _check_grid(path, df, nested=name in NESTED)
     _check_expected(path, df, name)
     df.insert(0, "experiment", name)
     df.insert(1, "host", host or str(context.get("host_name", "unknown")))

@@ -45,7 +45,8 @@ def test_time_units_are_normalised():
 def test_quick_fixture_loads_every_experiment():
     res = load.load_host(RESULTS, "vm", "quick")
     assert set(res.files) == {"homework_table", "insertion_cutoff", "partition_vs_sort",
-                              "power_of_two", "split_axis", "slab_test", "traversal"}
+                              "power_of_two", "split_axis", "slab_test", "traversal",
+                              "embree", "modern_trees", "threads", "scene_families"}
     assert res.context["bvhlab_experiment"] == "homework_table"
 
 

@@ -9,7 +9,7 @@ from analysis import (fig_build_modes, fig_insertion_cutoff, fig_partition_vs_so
                       fig_traversal, table_build_modes, table_insertion_cutoff,
                       table_partition_vs_sort, table_power_of_two, table_slab_insitu,
                       table_slab_micro, table_split_axis, table_traversal)
-from analysis import fmt
+from analysis import fmt, report_beyond
 from analysis.claims import Claim
 from analysis.inputs import Inputs
 from analysis.report_sections import NOT_RUN
@@ -109,6 +109,7 @@ SECTIONS: list[tuple[str, str, Callable[[Inputs, dict[str, Claim]], list[str]]]]
     ("Traversals", "traversal", traversal),
     ("Split axis: cycling against longest", "split_axis", split_axis),
     ("Powers of two", "power_of_two", power_of_two),
+    *report_beyond.SECTIONS,
 ]
 
 

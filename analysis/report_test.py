@@ -50,7 +50,7 @@ def test_every_section_is_there(made):
                     "## 4. The homework's claims", "## 5. Images", "## 6. Provenance",
                     "### Whole-process times"):
         assert heading in md
-    for i in range(1, 8):
+    for i in range(1, 12):
         assert f"### 3.{i} " in md
     assert "Not run" not in md.split("## 5. Images")[0] and "**Tuned breakpoint** (" in md
     for key in "abcdefghi":
@@ -61,19 +61,23 @@ def test_every_section_is_there(made):
 def test_every_figure_is_a_png(made):
     links = re.findall(r"!\[[^\]]*\]\(([^)]+)\)", made["md"])
     figures = [l for l in links if l.startswith("figures/")]
-    assert len(figures) == 10
+    assert len(figures) == 14
+    for name in ("embree", "modern_trees", "threads", "break_even"):
+        assert f"figures/{name}.png" in figures
     for link in links:
         path = (made["out"] / link).resolve()
         assert path.is_file(), link
         assert path.read_bytes()[:8] == PNG, link
-    assert sorted(p.name for p in (made["out"] / "tables").iterdir())[0] == "build_modes.md"
+    tables = {p.name for p in (made["out"] / "tables").iterdir()}
+    assert {"build_modes.md", "embree.md", "modern_trees.md", "threads.md",
+            "break_even.md"} <= tables
 
 
 def test_html_is_self_contained(made):
     html = made["html"]
     assert html.startswith("<!DOCTYPE html>")
     assert 'src="figures/' not in html and 'src="../' not in html
-    assert html.count('src="data:image/png;base64,') == 10 + len(IMAGES)
+    assert html.count('src="data:image/png;base64,') == 14 + len(IMAGES)
     assert "<table>" in html
 
 
@@ -154,7 +158,8 @@ def test_changing_a_fixture_changes_the_report(made, tmp_path, capsys):
 def test_absent_experiments_are_not_run(made, tmp_path, capsys):
     results = tmp_path / "results"
     shutil.copytree(made["results"], results)
-    for name in ("slab_test.json", "traversal.json", "process_times.json"):
+    for name in ("slab_test.json", "traversal.json", "process_times.json", "embree.json",
+                 "modern_trees.json", "threads.json", "scene_families.json"):
         (results / "vm" / "quick" / name).unlink()
     (results / "vm" / "tuned.json").unlink()
     out = tmp_path / "out"
@@ -162,9 +167,22 @@ def test_absent_experiments_are_not_run(made, tmp_path, capsys):
     md = (out / "report.md").read_text()
     assert f"Not run: {results / 'vm' / 'quick' / 'slab_test.json'} is absent." in md
     assert f"Not run: {results / 'vm' / 'quick' / 'traversal.json'} is absent." in md
+    for name in ("embree", "modern_trees", "threads", "scene_families"):
+        assert f"Not run: {results / 'vm' / 'quick' / name}.json is absent." in md
     assert "**Tuned breakpoint**: not run" in md
     assert md.count("**not tested yet**") == 4  # d, e, f, i
     assert not (out / "figures" / "traversal.png").exists()
+
+
+def test_issue5_sections_follow_the_fixture(made):
+    md = made["md"]
+    embree = md.split("### 3.8 Embree alongside")[1].split("### 3.9")[0]
+    assert "**not measured**" in embree and "different runs" in embree  # quick: no 10^6
+    threads = md.split("### 3.10 Every core")[1].split("### 3.11")[0]
+    assert "- [x] trace speedup >= 1.8x" in threads and "- [ ] build speedup >= 1.8x" in threads
+    scenes = md.split("### 3.11 Scene families and break-even")[1].split("## 4.")[0]
+    assert "ground: lbvh never" in scenes and "sah_binned at k >= 3.0 spp" in scenes
+    assert "Spearman" in md and "- **(i) " in md and "pays off at" in md
 
 
 def _break_truncated(p: Path) -> str:

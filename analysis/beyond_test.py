@@ -1,0 +1,112 @@
+"""The issue-5 tables from fixtures: Embree ratios and goals, today's trees and their ranking,
+thread speedups, break-even; numbers checked against an independent reading of the JSON."""
+from __future__ import annotations
+
+import json
+import math
+import statistics
+
+import pytest
+
+from analysis import (goals, load, table_break_even, table_embree, table_modern_trees,
+                      table_threads)
+from analysis.claims_trace import claim_i
+from analysis.conftest import QUICK
+from analysis.load import LoadError
+
+
+def _frame(name: str):
+    return load.load_file(QUICK / f"{name}.json").frame
+
+
+def _med(name: str, run: str) -> float:
+    data = json.loads((QUICK / f"{name}.json").read_text())
+    scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
+    return statistics.median(b["real_time"] * scale[b["time_unit"]] for b in data["benchmarks"]
+                             if b["run_type"] == "iteration" and b["run_name"] == run)
+
+
+def test_embree_ratios_trace_to_the_fixture():
+    t = table_embree.table(_frame("embree"), _frame("modern_trees"))
+    n = 10000
+    hw = t[(t["what"] == "build") & (t["config"] == "homework") & (t["n"] == n)].iloc[0]
+    want = _med("embree", f"BM_Build/builder:homework/n:{n}/manual_time") / \
+        _med("embree", f"BM_Build/builder:embree_medium/n:{n}/manual_time")
+    assert hw.ratio == pytest.approx(want)
+    fastest = min(_med("embree", f"BM_Trace/builder:embree_medium/traversal:{m}/slab:embree/n:{n}")
+                  for m in ("rtcIntersect1", "rtcIntersect16"))
+    rec = t[(t["config"] == "homework / recursive") & (t["n"] == n)].iloc[0]
+    assert rec.ratio == pytest.approx(
+        _med("embree", f"BM_Trace/builder:homework/traversal:recursive/slab:williams/n:{n}") / fastest)
+    assert rec.agreement == 1.0
+    assert t["config"].str.startswith("best of modern_trees").sum() == 2
+
+
+def test_embree_goals_met_missed_or_not_measured():
+    t = table_embree.table(_frame("embree"), _frame("modern_trees"))
+    assert [g.status for g in table_embree.goals_of(t)] == [goals.UNMEASURED] * 4
+    big = t.copy()
+    big.loc[big["n"] == big["n"].max(), "n"] = 10**6
+    status = [g.status for g in table_embree.goals_of(big)]
+    assert status[0] == goals.MISSED and status[1] == goals.UNMEASURED  # 1.09x > 0.8x
+    alone = table_embree.goals_of(table_embree.table(_frame("embree")))
+    assert "Needs modern_trees.json" in alone[3].note
+
+
+def test_goal_lines():
+    met = goals.check("x <= 1", __import__("analysis.stats").stats.Estimate(0.5, 0.4, 0.6), 1.0)
+    assert goals.line(met) == "- [x] x <= 1 — **met**: 0.500× [0.400, 0.600]."
+    assert goals.line(goals.check("y", None, 1.0)) == "- [ ] y — **not measured**."
+
+
+def test_modern_trees_table_and_ranking():
+    t = table_modern_trees.table(_frame("modern_trees"))
+    r = t[(t["builder"] == "sah_sweep") & (t["traversal"] == "wide8_avx2") & (t["n"] == 10000)].iloc[0]
+    assert r.trace == pytest.approx(
+        _med("modern_trees", "BM_Trace/builder:sah_sweep/traversal:wide8_avx2/slab:williams/n:10000"))
+    assert not math.isnan(r.collapse) and r.leaf == 4
+    rank = table_modern_trees.ranking(t)
+    assert rank.points == 4 and rank.n == 100000 and rank.epo_rho == pytest.approx(1.0)
+    assert rank.epo_p == pytest.approx(2 / 24)  # exact: 2 of the 24 orders are as extreme
+    assert table_modern_trees.smallest_p(4) == pytest.approx(1 / 12)
+
+
+def test_thread_speedup():
+    t = table_threads.table(_frame("threads"))
+    r = t[(t["what"] == "trace") & (t["threads"] == 2)].iloc[0]
+    base = "BM_Trace/builder:homework/traversal:recursive/slab:williams/threads:{}/n:100000/real_time"
+    assert r.speedup == pytest.approx(_med("threads", base.format(1)) / _med("threads", base.format(2)))
+    assert r.speedup_lo <= r.speedup <= r.speedup_hi
+
+
+def test_break_even_formula_and_cases():
+    assert table_break_even.break_even(3.0, 1.0, 1.0, 2.0) == pytest.approx(2.0)
+    assert table_break_even.break_even(0.5, 1.0, 1.0, 2.0) == 0.0
+    assert math.isinf(table_break_even.break_even(0.5, 2.0, 1.0, 2.0))
+    t = table_break_even.table(_frame("scene_families"))
+    assert list(table_break_even.families(t)) == ["uniform", "clustered", "mixed_radii", "ground"]
+    g = t[(t["scene"] == "ground") & (t["builder"] == "lbvh")]
+    assert g["k_star"].map(math.isinf).all()
+    u = t[(t["scene"] == "uniform") & (t["builder"] == "sah_binned") & (t["n"] == 10000)].iloc[0]
+    assert u.total_16 == pytest.approx(u.build + 16 * u.trace)
+    assert table_break_even.k_text(0.0).startswith("0")
+
+
+def test_claim_i_follows_the_numbers():
+    sf = _frame("scene_families")
+    assert claim_i({"scene_families": sf}).verdict == "supported"
+    slow = sf.copy()
+    better = (slow["family"] == "BM_Trace") & (slow["builder"] != "homework")
+    slow.loc[better, "seconds"] *= 10  # no better tree traces faster anywhere
+    c = claim_i({"scene_families": slow})
+    assert c.verdict == "refuted" and "no better builder traces distinguishably faster" in c.sentence
+
+
+def test_nested_grid_names_the_missing_benchmark(tmp_path):
+    data = json.loads((QUICK / "modern_trees.json").read_text())
+    gone = "BM_Trace/builder:lbvh/traversal:binary/slab:williams/n:10000"
+    data["benchmarks"] = [b for b in data["benchmarks"] if b["run_name"] != gone]
+    p = tmp_path / "modern_trees.json"
+    p.write_text(json.dumps(data))
+    with pytest.raises(LoadError, match=f"{gone} missing"):
+        load.load_file(p)

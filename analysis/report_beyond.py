@@ -1,0 +1,75 @@
+"""Section 3's issue-5 experiments: Embree alongside, today's trees, every core, scene families
+and break-even. Each a figure, a table of medians with 95% intervals and a generated verdict
+(and, where issue 5 set goals, a checklist of them met or missed)."""
+from __future__ import annotations
+
+from analysis import (fig_break_even, fig_embree, fig_modern_trees, fig_threads, goals,
+                      table_break_even, table_embree, table_modern_trees, table_threads)
+from analysis.claims import Claim
+from analysis.inputs import Inputs
+
+
+def _show(inp: Inputs, table_mod, fig_mod, t, caption: str) -> list[str]:
+    link = inp.save_figure(fig_mod.figure(t), fig_mod.NAME)
+    return [f"![{caption}]({link})", "", inp.save_table(table_mod.markdown(t), table_mod.NAME)]
+
+
+def embree(inp: Inputs, claims: dict[str, Claim]) -> list[str]:
+    modern = inp.ours.frame("modern_trees")
+    t = table_embree.table(inp.ours.frame("embree"), modern)
+    with_modern = ("" if modern is None else " Rows from modern_trees (its builders' build + "
+                   "collapse to 8-wide nodes, its fastest tree's trace) come from another run on "
+                   "the same machine, one thread each, at the N both runs measured.")
+    return ["Intel Embree 3 (Debian's libembree) on the same scene and rays in the same binary "
+            "and run, one thread: each bvhlab configuration as a ratio to Embree, builds to its "
+            "medium-quality build, traces to its fastest mode at that N (single rays "
+            "`rtcIntersect1` or 16-ray packets `rtcIntersect16`). Image agreement: the share of "
+            "pixels whose hit sphere is Embree's." + with_modern, "",
+            *_show(inp, table_embree, fig_embree, t, "bvhlab against Embree"), "",
+            "**Issue 5's goals against Embree**:", "",
+            goals.checklist(table_embree.goals_of(t))]
+
+
+def modern_trees(inp: Inputs, claims: dict[str, Claim]) -> list[str]:
+    t = table_modern_trees.table(inp.ours.frame("modern_trees"))
+    return ["Binned SAH, full-sweep SAH and LBVH (Morton codes) with leaves of up to 4 spheres "
+            "beside the homework tree; each traced by a binary stack traversal and, collapsed to "
+            "8-wide nodes, by the 8-wide node tests (AVX-512, AVX2, scalar). SAH cost and EPO "
+            "(Aila et al. 2013; ± its sampling standard error) are the trees' own; the collapse "
+            "keeps the leaves, so they are the same for both forms.", "",
+            *_show(inp, table_modern_trees, fig_modern_trees, t, "Today's trees"), "",
+            f"**Do SAH and EPO rank the trees as their trace times do?** "
+            f"{table_modern_trees.verdict(t)}"]
+
+
+def threads(inp: Inputs, claims: dict[str, Claim]) -> list[str]:
+    t = table_threads.table(inp.ours.frame("threads"))
+    return ["The homework's build (warm, breakpoint 8) and its recursive trace on 1 and 2 "
+            "threads (std::thread): the same tree and the same image for any thread count. "
+            "Speedup = one thread's median ÷ T threads' median, with a bootstrap interval.", "",
+            *_show(inp, table_threads, fig_threads, t, "Speedup over one thread"), "",
+            f"**Verdict**: {table_threads.verdict(t)}", "",
+            "**Issue 5's goal**:", "", goals.checklist(table_threads.goals_of(t))]
+
+
+def break_even(inp: Inputs, claims: dict[str, Claim]) -> list[str]:
+    t = table_break_even.table(inp.ours.frame("scene_families"))
+    c = claims["i"]
+    return ["The homework tree against better builders on each scene family: cold builds (from "
+            "the spheres' boxes to the traceable structure) and one image of primary rays (1 "
+            "spp) at each builder's fastest traversal. Break-even k* = (B_x − B_homework) / "
+            "(T_homework − T_x) images; *never* when x does not trace faster, *0* when it builds "
+            "faster too. The totals B + k·T are a model: k samples per pixel as k images of "
+            "primary rays, each costing one.", "",
+            *_show(inp, table_break_even, fig_break_even, t,
+                   "Total time against samples per pixel"), "",
+            f"**Verdict**: {table_break_even.verdict(t)}", "",
+            f"**Verdict on (i), \"{c.hypothesis}\"**: *{c.verdict}*. {c.sentence}"]
+
+
+SECTIONS = [
+    ("Embree alongside", "embree", embree),
+    ("Today's trees", "modern_trees", modern_trees),
+    ("Every core", "threads", threads),
+    ("Scene families and break-even", "scene_families", break_even),
+]

@@ -41,6 +41,9 @@ REQUIRED: dict[str, list[tuple[str, dict]]] = {
 # Experiments whose configurations are nested (each builder has its own traversals, leaf size,
 # box test): the grid checked is every configuration at every N of its family.
 NESTED = {"embree", "modern_trees", "scene_families"}
+# Configurations an experiment measures only up to some N (its file says which): they are left
+# out of the grid check, though REQUIRED still wants them present.
+SHORTER: dict[str, tuple[str, object]] = {"partition_vs_sort": ("builder", "sort")}
 # Families of one file that must cover the same values of these fields.
 MATCHED: dict[str, tuple[str, str, tuple[str, ...]]] = {
     "homework_table": ("BM_Build", "BM_Trace", ("n",)),
@@ -255,7 +258,11 @@ def load_file(path: Path, experiment: str | None = None, profile: str | None = N
         raise LoadError(f"{path}: no benchmark repetitions in the file")
     df = pd.DataFrame(rows)
     _check_repetitions(path, df)
-    _check_grid(path, df, nested=name in NESTED)
+    grid = df
+    if name in SHORTER and SHORTER[name][0] in df:
+        key, value = SHORTER[name]
+        grid = df[df[key] != value]
+    _check_grid(path, grid, nested=name in NESTED)
     _check_expected(path, df, name)
     df.insert(0, "experiment", name)
     df.insert(1, "host", host or str(context.get("host_name", "unknown")))

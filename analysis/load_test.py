@@ -108,12 +108,12 @@ def test_missing_benchmark_is_named(tmp_path):
 
 def test_missing_grid_point_is_named(tmp_path):
     data = json.loads((QUICK / "partition_vs_sort.json").read_text())
-    gone = "BM_Build/builder:sort/cutoff:8/mode:warm/n:10000/manual_time"
+    gone = "BM_Build/builder:nth_element/cutoff:8/mode:warm/n:10000/manual_time"
     data["benchmarks"] = [b for b in data["benchmarks"] if b["run_name"] != gone]
     p = _write(tmp_path / "partition_vs_sort.json", json.dumps(data))
     with pytest.raises(LoadError) as e:
         load.load_file(p)
-    assert "BM_Build/builder:sort/cutoff:8/mode:warm/n:10000 missing" in _one_line(e.value, p)
+    assert "BM_Build/builder:nth_element/cutoff:8/mode:warm/n:10000 missing" in _one_line(e.value, p)
 
 
 def test_missing_repetition_is_named(tmp_path):

@@ -1,6 +1,6 @@
 #pragma once
-// The little parallelism bvhlab needs, with std::thread: a loop split in contiguous chunks, and
-// two calls run side by side. Results never depend on the thread count.
+// The little parallelism bvhlab needs, with std::thread: loops split in contiguous chunks or
+// handed out an item at a time. Results never depend on the thread count.
 
 #include <algorithm>
 #include <atomic>
@@ -35,18 +35,6 @@ void parallel_for_each(std::size_t n, int threads, Fn&& fn) {
   for (std::size_t t = 1; t < std::min(std::size_t(std::max(threads, 1)), n); ++t)
     pool.emplace_back(worker);
   worker();
-}
-
-/* a() on a new thread and b() on this one, if `parallel`; otherwise one after the other. */
-template <class A, class B>
-void maybe_in_parallel(bool parallel, A&& a, B&& b) {
-  if (!parallel) {
-    a();
-    b();
-    return;
-  }
-  std::jthread other(a);
-  b();
 }
 
 }  // namespace bvhlab

@@ -1,6 +1,7 @@
 #include "trace.h"
 
 #include "parallel.h"
+#include "trace_rays.h"
 
 #include <algorithm>
 
@@ -19,22 +20,10 @@ Frame trace_frame(const SceneView& scene, const Camera& camera, const Traversal&
 
 Frame trace_frame_counted(const SceneView& scene, const Camera& camera,
                           const Traversal& traversal, FrameCost& cost, int threads) {
-  const std::size_t pixels = std::size_t(camera.width) * camera.height;
-  Frame frame{camera.width, camera.height, std::vector<Hit>(pixels)};
-  std::vector<TraversalStats> per_pixel(pixels);
-  parallel_for_each(std::size_t(camera.height), threads, [&](std::size_t y) {
-    for (int x = 0; x < camera.width; ++x) {
-      const std::size_t i = y * camera.width + x;
-      frame.hits[i] = traversal.trace_counted(scene, camera.primary_ray(x, int(y)), per_pixel[i]);
-    }
-  });
-  cost.box_tests.resize(pixels);
-  cost.total = {};
-  for (std::size_t i = 0; i < pixels; ++i) {
-    cost.box_tests[i] = uint32_t(per_pixel[i].box_tests);
-    cost.total += per_pixel[i];
-  }
-  return frame;
+  return trace_frame_counted_with(
+      camera, cost,
+      [&](const Ray& ray, TraversalStats& stats) { return traversal.trace_counted(scene, ray, stats); },
+      threads);
 }
 
 uint64_t checksum(std::span<const Hit> hits) {

@@ -22,4 +22,27 @@ Frame trace_frame_with(const Camera& camera, TraceRay&& trace_ray, int threads =
   return frame;
 }
 
+/* The same through a counting per-ray function, trace_counted(ray, stats), with each pixel's
+   cost gathered into `cost`. */
+template <class TraceCounted>
+Frame trace_frame_counted_with(const Camera& camera, FrameCost& cost,
+                               TraceCounted&& trace_counted, int threads = 1) {
+  const std::size_t pixels = std::size_t(camera.width) * camera.height;
+  std::vector<TraversalStats> per_pixel(pixels);
+  Frame frame{camera.width, camera.height, std::vector<Hit>(pixels)};
+  parallel_for_each(std::size_t(camera.height), threads, [&](std::size_t y) {
+    for (int x = 0; x < camera.width; ++x) {
+      const std::size_t i = y * camera.width + x;
+      frame.hits[i] = trace_counted(camera.primary_ray(x, int(y)), per_pixel[i]);
+    }
+  });
+  cost.box_tests.resize(pixels);
+  cost.total = {};
+  for (std::size_t i = 0; i < pixels; ++i) {
+    cost.box_tests[i] = uint32_t(per_pixel[i].box_tests);
+    cost.total += per_pixel[i];
+  }
+  return frame;
+}
+
 }  // namespace bvhlab

@@ -19,27 +19,6 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-/* Counts through any counted per-ray function, one TraversalStats a pixel. */
-template <class Counted>
-Frame count_frame(const Camera& camera, int threads, FrameCost& cost, Counted&& counted) {
-  const std::size_t pixels = std::size_t(camera.width) * camera.height;
-  std::vector<TraversalStats> per_pixel(pixels);
-  Frame frame{camera.width, camera.height, std::vector<Hit>(pixels)};
-  parallel_for_each(std::size_t(camera.height), threads, [&](std::size_t y) {
-    for (int x = 0; x < camera.width; ++x) {
-      const std::size_t i = y * camera.width + x;
-      frame.hits[i] = counted(camera.primary_ray(x, int(y)), per_pixel[i]);
-    }
-  });
-  cost.box_tests.resize(pixels);
-  cost.total = {};
-  for (std::size_t i = 0; i < pixels; ++i) {
-    cost.box_tests[i] = uint32_t(per_pixel[i].box_tests);
-    cost.total += per_pixel[i];
-  }
-  return frame;
-}
-
 /* The homework's complete tree: slots from the scene's definition, the build, and the spheres
    made again in leaf order; the scene is never held in scene order. */
 class CompleteTreeAccel final : public Accel {
@@ -107,13 +86,15 @@ class BvhAccel final : public Accel {
   }
   bool trace_counted(const Camera& c, int threads, Frame& f, FrameCost& cost) const override {
     if (wide_traversal_)
-      f = count_frame(c, threads, cost, [&](const Ray& ray, TraversalStats& s) {
-        return wide_traversal_->trace_counted(wide(), ray, s);
-      });
+      f = trace_frame_counted_with(
+          c, cost,
+          [&](const Ray& ray, TraversalStats& s) { return wide_traversal_->trace_counted(wide(), ray, s); },
+          threads);
     else
-      f = count_frame(c, threads, cost, [&](const Ray& ray, TraversalStats& s) {
-        return trace_bvh_counted(binary(), ray, s);
-      });
+      f = trace_frame_counted_with(
+          c, cost,
+          [&](const Ray& ray, TraversalStats& s) { return trace_bvh_counted(binary(), ray, s); },
+          threads);
     return true;
   }
   std::span<const Sphere> leaf_spheres() const override { return leaf_spheres_; }

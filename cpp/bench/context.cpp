@@ -31,8 +31,9 @@ std::string git_commit() {
   const std::string git = "git -C '" BVHLAB_SOURCE_DIR "' ";
   const std::string sha = first_line_of(git + "rev-parse HEAD 2>/dev/null");
   if (sha.empty()) return "unknown";
-  const std::string dirty =
-      first_line_of(git + "status --porcelain --untracked-files=no 2>/dev/null");
+  // Changes to results and reports are what runs write; only the code makes a commit dirty.
+  const std::string dirty = first_line_of(
+      git + "status --porcelain --untracked-files=no -- . ':!results' ':!reports' 2>/dev/null");
   return dirty.empty() ? sha : sha + "-dirty";
 }
 

@@ -59,10 +59,13 @@ $(RESULTS)/%.json: experiments/%.json $(BIN)/bench_%
 	@$(PYTHON) experiments/run.py $< --profile $(PROFILE) --bin $(BIN) --results $(RESULTS)
 
 # Whole-process times: the render tool under /usr/bin/time, not a benchmark binary.
-$(RESULTS)/process_times.json: experiments/process_times.json $(RENDER)
+$(RESULTS)/process_times.json: experiments/process_times.json experiments/process_times.py $(RENDER)
 	@$(PYTHON) experiments/run.py $< --profile $(PROFILE) --bin $(BIN) --results $(RESULTS)
 
-$(RENDER) $(BIN)/bench_%: FORCE | build
+$(BIN)/bench_%: FORCE | build
+	@:
+
+$(RENDER): FORCE | build
 	@:
 
 FORCE:

@@ -67,39 +67,4 @@ inline std::vector<BvhConfig> test_configs() {
   return {BvhConfig{}, BvhConfig{1, 8}, BvhConfig{16, 32}};
 }
 
-/* Random rays from outside and inside the cube (some with a short tmax), axis-parallel ones
-   with +0 and -0 in the other components through spheres, along their boxes' faces and from
-   inside, and rays aimed at spheres' box corners. */
-inline std::vector<Ray> stress_rays(std::span<const Sphere> spheres, uint64_t seed) {
-  SplitMix64 rng(seed);
-  std::vector<Ray> rays;
-  for (int i = 0; i < 600; ++i) {
-    rays.push_back({uniform_point(rng, -1, 2), random_direction(rng)});
-    rays.push_back({uniform_point(rng, 0, 1), random_direction(rng)});
-    if (i % 10 == 0) rays.back().tmax = uniform(rng, 0, 2);
-  }
-  for (int i = 0; i < 400; ++i) {
-    const Sphere sp = spheres[rng.next() % spheres.size()];
-    const Aabb box = bounds(sp);
-    const int axis = int(rng.next() % 3);
-    const float sign = (rng.next() & 1) != 0 ? 1.0f : -1.0f;
-    Vec3 o;
-    for (int a = 0; a < 3; ++a) {
-      const uint64_t where = rng.next() % 4;
-      o[a] = where == 0   ? box.lo[a]
-             : where == 1 ? box.hi[a]
-             : where == 2 ? sp.center[a]
-                          : uniform(rng, box.lo[a], box.hi[a]);
-    }
-    o[axis] = sign > 0 ? -1.0f : 2.0f;
-    rays.push_back({o, axis_direction(rng, axis, sign)});
-    rays.push_back({uniform_point(rng, 0, 1), axis_direction(rng, axis, sign)});
-    Vec3 corner;
-    for (int a = 0; a < 3; ++a) corner[a] = (rng.next() & 1) != 0 ? box.lo[a] : box.hi[a];
-    const Vec3 from = uniform_point(rng, -1, 2);
-    rays.push_back({from, normalize(corner - from)});
-  }
-  return rays;
-}
-
 }  // namespace bvhlab::test

@@ -105,7 +105,7 @@ TEST_P(BvhTraversal, EveryPixelMatchesBruteForce) {
 TEST_P(BvhTraversal, StressRaysMatchBruteForce) {
   const Scene scene = make_uniform_scene(GetParam());
   const std::span<const Sphere> spheres = scene.spheres;
-  const std::vector<Ray> rays = test::stress_rays(spheres, GetParam());
+  const std::vector<Ray> rays = test::hard_rays(spheres, GetParam());
   const std::vector<test::Reference> refs = test::references(spheres, rays);
   int ill = 0, total = 0;
   for (const Trees& t : all_trees(spheres)) {

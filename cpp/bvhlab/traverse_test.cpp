@@ -107,59 +107,13 @@ TEST_P(TraverseVsBruteForce, EveryPixelMatchesDoublePrecision) {
   }
 }
 
-/* A ray at a random corner of `box` or, if `edge`, a random point on one of its edges. */
-Ray aimed_at(SplitMix64& rng, Vec3 origin, const Aabb& box, bool edge) {
-  Vec3 target;
-  for (int a = 0; a < 3; ++a) target[a] = (rng.next() & 1) != 0 ? box.lo[a] : box.hi[a];
-  if (edge) {
-    const int a = int(rng.next() % 3);
-    target[a] = test::uniform(rng, box.lo[a], box.hi[a]);
-  }
-  return {origin, normalize(target - origin)};
-}
-
-/* Rays that stress culling: random ones from outside and inside the cube, axis-parallel ones
-   through spheres and along their boxes' faces, and ones aimed at spheres' box corners and
-   edges. */
-std::vector<Ray> hard_rays(std::span<const Sphere> spheres, uint64_t seed) {
-  SplitMix64 rng(seed);
-  std::vector<Ray> rays;
-  const auto some_sphere = [&] { return spheres[rng.next() % spheres.size()]; };
-  for (int i = 0; i < 1000; ++i) {
-    rays.push_back({test::uniform_point(rng, -1, 2), test::random_direction(rng)});
-    rays.push_back({test::uniform_point(rng, 0, 1), test::random_direction(rng)});
-    if (i % 10 == 0) rays.back().tmax = test::uniform(rng, 0, 2);
-  }
-  for (int i = 0; i < 400; ++i) {
-    const Sphere sp = some_sphere();
-    const Aabb box = bounds(sp);
-    const int axis = int(rng.next() % 3);
-    const float sign = (rng.next() & 1) != 0 ? 1.0f : -1.0f;
-    Vec3 o;
-    for (int a = 0; a < 3; ++a) {
-      // In a face plane of the sphere's box, through its centre, or anywhere across it.
-      const uint64_t where = rng.next() % 4;
-      o[a] = where == 0   ? box.lo[a]
-             : where == 1 ? box.hi[a]
-             : where == 2 ? sp.center[a]
-                          : test::uniform(rng, box.lo[a], box.hi[a]);
-    }
-    o[axis] = sign > 0 ? -1.0f : 2.0f;
-    rays.push_back({o, test::axis_direction(rng, axis, sign)});
-    rays.push_back({test::uniform_point(rng, 0, 1), test::axis_direction(rng, axis, sign)});
-  }
-  for (int i = 0; i < 300; ++i)
-    rays.push_back(aimed_at(rng, test::uniform_point(rng, -1, 2), bounds(some_sphere()), i & 1));
-  return rays;
-}
-
 /* Rays at one tree's interior node boxes: at corners and edges, and from points on faces. */
 std::vector<Ray> node_box_rays(std::span<const Node> nodes, uint64_t seed) {
   SplitMix64 rng(seed);
   std::vector<Ray> rays;
   for (int i = 0; nodes.size() >= 2 && i < 300; ++i) {
     const Aabb box = nodes[rng.next() % (nodes.size() - 1)].box;
-    rays.push_back(aimed_at(rng, test::uniform_point(rng, -1, 2), box, i & 1));
+    rays.push_back(test::aimed_at(rng, test::uniform_point(rng, -1, 2), box, i & 1));
     Vec3 o;
     for (int a = 0; a < 3; ++a) o[a] = test::uniform(rng, box.lo[a], box.hi[a]);
     const int a = int(rng.next() % 3);
@@ -171,7 +125,7 @@ std::vector<Ray> node_box_rays(std::span<const Node> nodes, uint64_t seed) {
 
 TEST_P(TraverseVsBruteForce, HardRaysMatchBruteForce) {
   const test::TestScene s(GetParam());
-  const std::vector<Ray> rays = hard_rays(s.spheres, GetParam());
+  const std::vector<Ray> rays = test::hard_rays(s.spheres, GetParam());
   const std::vector<test::Reference> refs = test::references(s.spheres, rays);
   int ill = 0, total = 0;
   std::vector<std::vector<Ray>> node_rays;  // and their references, one set per tree

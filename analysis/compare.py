@@ -89,3 +89,24 @@ def x_axis(ax, rel: pd.DataFrame, x: str, variant: str, label: str, log: bool = 
     if log:
         ax.set_xscale("log")
     ax.set_xlabel(label)
+
+
+def trace_variants_figure(t: pd.DataFrame, variant: str, known: list, baseline: object,
+                          title: str):
+    """Trace time of each variant against N (log) beside its ratio to the baseline: the figure
+    of every experiment that compares variants of one trace."""
+    order = [v for v in known if v in set(t[variant])] + sorted(set(t[variant]) - set(known))
+    fig, (left, right) = style.new(ncols=2, width=10.0, height=4.2)
+    absolute_panel(left, t, "n", variant, scale=1e3, order=order, offset=0.02)
+    left.set_yscale("log")
+    style.label_log_minor(left)
+    x_axis(left, t, "n", variant, "spheres N", order=order)
+    left.set_ylabel("trace time of the image (ms)")
+    left.set_title(title)
+    left.legend()
+    ratio_panel(right, t, "n", variant, baseline, order=order, offset=0.02)
+    x_axis(right, t, "n", variant, "spheres N", order=order)
+    right.set_ylabel(f"trace time ÷ {baseline}")
+    right.set_title(f"Relative to {baseline}")
+    right.legend()
+    return fig

@@ -14,7 +14,9 @@ find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
 
-add_compile_options(-Wall -Wextra)
+# No fused multiply-add unless written: the SIMD kernels reproduce the scalar code bit for bit,
+# which holds only if the compiler does not contract that code differently in each build.
+add_compile_options(-Wall -Wextra -ffp-contract=off)
 
 enable_testing()
 add_subdirectory(cpp)

@@ -10,6 +10,7 @@ add_library(bvhlab STATIC
   bvhlab/build_lbvh.cpp
   bvhlab/wide_bvh.cpp
   bvhlab/traverse_wide.cpp
+  bvhlab/traverse_packet.cpp
   bvhlab/quality_bvh.cpp
   bvhlab/memory.cpp
   bvhlab/quality.cpp

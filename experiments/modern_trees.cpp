@@ -12,6 +12,7 @@
 #include "bvhlab/quality_bvh.h"
 #include "bvhlab/trace_rays.h"
 #include "bvhlab/traverse_bvh.h"
+#include "bvhlab/traverse_packet.h"
 #include "bvhlab/traverse_wide.h"
 
 namespace bvhlab::bench {
@@ -28,16 +29,35 @@ struct Variant {
   WideView wide_view() const { return {wide.nodes, wide.prim_ids, leaf_spheres}; }
 };
 
-/* A traversal of either kind as two functions of one ray, timed and counted: lambdas that call
-   a traversal through its function pointer, as trace_frame calls a registered one. */
+/* A traversal of any kind as two functions of a camera: its frame, timed, and its frame with
+   each ray's cost, counted. */
 template <class Trace, class Counted>
-struct RayFns {
+struct FrameFns {
   std::string name;
   Trace trace;
   Counted counted;
 };
 template <class Trace, class Counted>
-RayFns(std::string, Trace, Counted) -> RayFns<Trace, Counted>;
+FrameFns(std::string, Trace, Counted) -> FrameFns<Trace, Counted>;
+
+/* A single-ray traversal, given as lambdas that call it through its function pointer (as
+   trace_frame calls a registered one), traced a pixel at a time. */
+template <class Trace, class Counted>
+auto per_ray(std::string name, Trace trace, Counted counted) {
+  return FrameFns{std::move(name), [trace](const Camera& c) { return trace_frame_with(c, trace); },
+                  [counted](const Camera& c, FrameCost& cost) {
+                    return trace_frame_counted_with(c, cost, counted);
+                  }};
+}
+
+/* A packet traversal, traced a 4x4 tile at a time. */
+auto in_packets(const PacketTraversal& t, const BvhView& view) {
+  return FrameFns{std::string(t.name),
+                  [&t, view](const Camera& c) { return trace_frame_packets(view, c, t); },
+                  [&t, view](const Camera& c, FrameCost& cost) {
+                    return trace_frame_packets_counted(view, c, t, cost);
+                  }};
+}
 
 using Counters = std::vector<std::pair<std::string, double>>;
 
@@ -53,13 +73,12 @@ Counters quality_counters(const BvhQuality& q, double nodes, double bytes_per_sp
 
 template <class Fns>
 Counters cost_counters(const Camera& camera, const Fns& fns) {
-  TraversalStats total;
-  for (int y = 0; y < camera.height; ++y)
-    for (int x = 0; x < camera.width; ++x) fns.counted(camera.primary_ray(x, y), total);
+  FrameCost cost;
+  fns.counted(camera, cost);
   const double rays = double(camera.width) * camera.height;
-  return {{"box_tests_per_ray", double(total.box_tests) / rays},
-          {"nodes_visited_per_ray", double(total.nodes_visited) / rays},
-          {"sphere_tests_per_ray", double(total.sphere_tests) / rays}};
+  return {{"box_tests_per_ray", double(cost.total.box_tests) / rays},
+          {"nodes_visited_per_ray", double(cost.total.nodes_visited) / rays},
+          {"sphere_tests_per_ray", double(cost.total.sphere_tests) / rays}};
 }
 
 void set_all(benchmark::State& state, const Counters& a, const Counters& b = {}) {
@@ -73,7 +92,7 @@ template <class Fns>
 Counters add_trace(uint64_t n, const std::string& builder, std::shared_ptr<const void> keep,
                    const Fns& fns, const Counters& quality, Counters cost = {}) {
   const Camera camera;
-  require_reference_image(builder + " " + fns.name, n, trace_frame_with(camera, fns.trace));
+  require_reference_image(builder + " " + fns.name, n, fns.trace(camera));
   if (cost.empty()) cost = cost_counters(camera, fns);
   add_benchmark(bench_name("BM_Trace", {{"builder", builder},
                                         {"traversal", fns.name},
@@ -82,7 +101,7 @@ Counters add_trace(uint64_t n, const std::string& builder, std::shared_ptr<const
                 [keep, fns, quality, cost](benchmark::State& state) {
                   const Camera camera;
                   for (auto _ : state) {
-                    Frame frame = trace_frame_with(camera, fns.trace);
+                    Frame frame = fns.trace(camera);
                     benchmark::DoNotOptimize(frame.hits.data());
                     benchmark::ClobberMemory();
                   }
@@ -110,16 +129,17 @@ void add_homework(uint64_t n) {
     const Traversal& t = traversal_named(name);
     const SceneView view = p->view();
     add_trace(n, "homework", p,
-              RayFns{name, [fn = t.trace, view](const Ray& r) { return fn(view, r); },
-                     [fn = t.trace_counted, view](const Ray& r, TraversalStats& s) {
-                       return fn(view, r, s);
-                     }},
+              per_ray(name, [fn = t.trace, view](const Ray& r) { return fn(view, r); },
+                      [fn = t.trace_counted, view](const Ray& r, TraversalStats& s) {
+                        return fn(view, r, s);
+                      }),
               quality);
   }
 }
 
 void add_builder(uint64_t n, const BvhBuilderInfo& builder, const BvhConfig& config,
-                 const std::vector<const WideTraversal*>& wides) {
+                 const std::vector<const WideTraversal*>& wides,
+                 const std::vector<const PacketTraversal*>& packets) {
   const std::string name(builder.name), leaf = std::to_string(config.max_leaf_size);
   progress("N = " + std::to_string(n) + ": " + name + " trees, images and quality");
   const Scene& scene = scene_of(n);
@@ -169,18 +189,19 @@ void add_builder(uint64_t n, const BvhBuilderInfo& builder, const BvhConfig& con
   const BvhView view = v->view();
   add_trace(
       n, name, v,
-      RayFns{"binary", [fn = &trace_bvh_fast, view](const Ray& r) { return fn(view, r); },
-             [view](const Ray& r, TraversalStats& s) { return trace_bvh_counted(view, r, s); }},
+      per_ray("binary", [fn = &trace_bvh_fast, view](const Ray& r) { return fn(view, r); },
+              [view](const Ray& r, TraversalStats& s) { return trace_bvh_counted(view, r, s); }),
       binary);
+  for (const PacketTraversal* t : packets) add_trace(n, name, v, in_packets(*t, view), binary);
   const WideView wview = v->wide_view();
   Counters wide_cost;
   for (const WideTraversal* t : wides) {
     wide_cost = add_trace(
         n, name, v,
-        RayFns{std::string(t->name), [fn = t->trace, wview](const Ray& r) { return fn(wview, r); },
-               [fn = t->trace_counted, wview](const Ray& r, TraversalStats& s) {
-                 return fn(wview, r, s);
-               }},
+        per_ray(std::string(t->name), [fn = t->trace, wview](const Ray& r) { return fn(wview, r); },
+                [fn = t->trace_counted, wview](const Ray& r, TraversalStats& s) {
+                  return fn(wview, r, s);
+                }),
         wide, wide_cost);
   }
 }
@@ -191,12 +212,19 @@ void register_all(ExperimentArgs& args) {
   const auto leaves = args.integers("leaf", {4}, 1, BvhConfig::kMaxLeafSize);
   const auto bins = args.integers("bins", {16}, BvhConfig::kMinBins, BvhConfig::kMaxBins);
   const auto wide_names = args.words("wide", {"wide8_avx512", "wide8_avx2", "wide8_scalar"});
+  const auto packet_names = args.words("packets", {"packet16_avx512", "packet16_scalar"});
   args.reject_unused();
   std::vector<const WideTraversal*> wides;  // those this CPU lacks are left out
   for (const std::string& name : wide_names) {
     const WideTraversal* t = find_wide_traversal(name);
     if (t == nullptr) usage_error("unknown wide traversal '" + name + "'");
     if (t->supported()) wides.push_back(t);
+  }
+  std::vector<const PacketTraversal*> packets;
+  for (const std::string& name : packet_names) {
+    const PacketTraversal* t = find_packet_traversal(name);
+    if (t == nullptr) usage_error("unknown packet traversal '" + name + "'");
+    if (t->supported()) packets.push_back(t);
   }
   std::vector<const BvhBuilderInfo*> builders;
   for (const std::string& name : names) {
@@ -207,7 +235,7 @@ void register_all(ExperimentArgs& args) {
     add_homework(n);
     for (const BvhBuilderInfo* b : builders)
       for (const uint64_t leaf : leaves)
-        add_builder(n, *b, {uint32_t(leaf), uint32_t(bins[0])}, wides);
+        add_builder(n, *b, {uint32_t(leaf), uint32_t(bins[0])}, wides, packets);
   }
 }
 

@@ -20,11 +20,12 @@ struct Ray {
    test can order its comparisons so that the NaN of 0 * inf, from an origin on a slab plane,
    means "inside this slab". 1/d is then +inf for a zero component. */
 struct RayInv {
-  Vec3 origin;
-  Vec3 dir;
-  Vec3 inv_dir;
-  int sign[3];  /* 1 where the direction is negative: the far plane is then the lower one */
+  Vec3 origin{};
+  Vec3 dir{};
+  Vec3 inv_dir{};
+  int sign[3] = {};  /* 1 where the direction is negative: the far plane is then the lower one */
 
+  RayInv() = default;
   explicit RayInv(const Ray& ray) : origin(ray.origin) {
     for (int a = 0; a < 3; ++a) {
       dir[a] = ray.dir[a] + 0.0f;

@@ -2,13 +2,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
 
 #include "bvh_testing.h"
+#include "scene_family.h"
 #include "testing.h"
 #include "trace_rays.h"
+#include "traverse_packet.h"
 #include "traverse_wide.h"
 
 namespace bvhlab {
@@ -40,21 +43,57 @@ std::vector<Trees> all_trees(std::span<const Sphere> spheres) {
   return out;
 }
 
-/* Every traversal this CPU can run, as (name, ray -> hit) over one tree. */
+/* Rays -> hits, one at a time through a single-ray traversal. */
+template <class Trace>
+auto each_ray(Trace trace) {
+  return [trace](std::span<const Ray> rays) {
+    std::vector<Hit> hits;
+    for (const Ray& r : rays) hits.push_back(trace(r));
+    return hits;
+  };
+}
+
+/* Rays -> hits, sixteen at a time in the order given through a packet traversal. */
+template <class Trace>
+auto in_packets(Trace trace) {
+  return [trace](std::span<const Ray> rays) {
+    std::vector<Hit> hits;
+    for (std::size_t i = 0; i < rays.size(); i += kPacketSize) {
+      const std::size_t n = std::min<std::size_t>(kPacketSize, rays.size() - i);
+      const RayPacket p(rays.subspan(i, n), ~LaneMask{0});
+      PacketHits h(p);
+      trace(p, h);
+      for (std::size_t l = 0; l < n; ++l) hits.push_back(h[int(l)]);
+    }
+    return hits;
+  };
+}
+
+/* Every traversal this CPU can run, as (name, rays -> hits) over one tree. */
 template <class Fn>
 void for_each_traversal(const Trees& t, Fn fn) {
-  fn(t.name + " binary", [&](const Ray& r) { return trace_bvh_fast(t.view(), r); });
-  fn(t.name + " binary counted", [&](const Ray& r) {
-    TraversalStats s;
-    return trace_bvh_counted(t.view(), r, s);
-  });
+  fn(t.name + " binary", each_ray([&](const Ray& r) { return trace_bvh_fast(t.view(), r); }));
+  fn(t.name + " binary counted", each_ray([&](const Ray& r) {
+       TraversalStats s;
+       return trace_bvh_counted(t.view(), r, s);
+     }));
   for (const WideTraversal& w : wide_traversals()) {
     if (!w.supported()) continue;
-    fn(t.name + " " + std::string(w.name), [&](const Ray& r) { return w.trace(t.wide_view(), r); });
-    fn(t.name + " " + std::string(w.name) + " counted", [&](const Ray& r) {
-      TraversalStats s;
-      return w.trace_counted(t.wide_view(), r, s);
-    });
+    const std::string name = t.name + " " + std::string(w.name);
+    fn(name, each_ray([&](const Ray& r) { return w.trace(t.wide_view(), r); }));
+    fn(name + " counted", each_ray([&](const Ray& r) {
+         TraversalStats s;
+         return w.trace_counted(t.wide_view(), r, s);
+       }));
+  }
+  for (const PacketTraversal& k : packet_traversals()) {
+    if (!k.supported()) continue;
+    const std::string name = t.name + " " + std::string(k.name);
+    fn(name, in_packets([&](const RayPacket& p, PacketHits& h) { k.trace(t.view(), p, h); }));
+    fn(name + " counted", in_packets([&](const RayPacket& p, PacketHits& h) {
+         PacketStats s;
+         k.trace_counted(t.view(), p, h, s);
+       }));
   }
 }
 
@@ -96,8 +135,7 @@ TEST_P(BvhTraversal, EveryPixelMatchesBruteForce) {
   int ill = 0;
   for (const Trees& t : all_trees(spheres)) {
     for_each_traversal(t, [&](const std::string& what, auto trace) {
-      const Frame frame = trace_frame_with(camera, trace);
-      EXPECT_EQ(mismatches(spheres, rays, frame.hits, refs, false, what, ill), 0) << what;
+      EXPECT_EQ(mismatches(spheres, rays, trace(rays), refs, false, what, ill), 0) << what;
     });
   }
 }
@@ -110,13 +148,62 @@ TEST_P(BvhTraversal, StressRaysMatchBruteForce) {
   int ill = 0, total = 0;
   for (const Trees& t : all_trees(spheres)) {
     for_each_traversal(t, [&](const std::string& what, auto trace) {
-      std::vector<Hit> hits;
-      for (const Ray& r : rays) hits.push_back(trace(r));
-      EXPECT_EQ(mismatches(spheres, rays, hits, refs, true, what, ill), 0) << what;
+      EXPECT_EQ(mismatches(spheres, rays, trace(rays), refs, true, what, ill), 0) << what;
       total += int(rays.size());
     });
   }
   EXPECT_LE(ill, total / 1000) << "too many rays excused as ill-conditioned";
+}
+
+class BvhTraversalFamily : public testing::TestWithParam<std::string> {};
+
+INSTANTIATE_TEST_SUITE_P(Families, BvhTraversalFamily,
+                         testing::Values("uniform", "clustered", "mixed_radii", "ground"));
+
+/* Every builder and every binary, 8-wide and packet traversal on every scene family. */
+TEST_P(BvhTraversalFamily, EveryPixelMatchesBruteForce) {
+  const Scene scene = make_scene(*find_scene_family(GetParam()), 1025);
+  const std::span<const Sphere> spheres = scene.spheres;
+  const Camera camera = test::small_camera();
+  const std::vector<Ray> rays = test::camera_rays(camera);
+  const std::vector<test::Reference> refs = test::references(spheres, rays);
+  int ill = 0;
+  for (const Trees& t : all_trees(spheres)) {
+    for_each_traversal(t, [&](const std::string& what, auto trace) {
+      EXPECT_EQ(mismatches(spheres, rays, trace(rays), refs, false, what, ill), 0) << what;
+    });
+  }
+}
+
+/* Tiles of 4x4 pixels, with partial tiles at the edges (98 = 24 * 4 + 2), give the single-ray
+   frame for any thread count, and the counted frame gives it too with each ray's own work. */
+TEST(PacketFrames, TilesGiveTheSingleRayFrame) {
+  const Scene scene = make_uniform_scene(20000);
+  Camera camera;
+  camera.width = 98;
+  camera.height = 61;
+  const Trees t = std::move(all_trees(scene.spheres).front());
+  const Frame single = trace_frame_with(camera, [&](const Ray& r) { return trace_bvh_fast(t.view(), r); });
+  for (const PacketTraversal& k : packet_traversals()) {
+    if (!k.supported()) continue;
+    for (int threads : {1, 2, 3}) {
+      const Frame frame = trace_frame_packets(t.view(), camera, k, threads);
+      ASSERT_EQ(frame.hits.size(), single.hits.size());
+      for (std::size_t i = 0; i < single.hits.size(); ++i) {
+        ASSERT_EQ(frame.hits[i].prim, single.hits[i].prim) << k.name << " pixel " << i;
+        ASSERT_EQ(frame.hits[i].t, single.hits[i].t) << k.name << " pixel " << i;
+      }
+    }
+    FrameCost cost;
+    const Frame counted = trace_frame_packets_counted(t.view(), camera, k, cost, 2);
+    for (std::size_t i = 0; i < single.hits.size(); ++i) {
+      ASSERT_EQ(counted.hits[i].prim, single.hits[i].prim) << k.name << " pixel " << i;
+      // Every ray tests the root's box; a hit ray has also tested its sphere.
+      ASSERT_GE(cost.box_tests[i], 1u) << k.name << " pixel " << i;
+    }
+    EXPECT_GE(cost.total.sphere_tests, hit_pixels(single.hits)) << k.name;
+    EXPECT_EQ(cost.box_tests.size(), single.hits.size());
+  }
 }
 
 // Each sphere twice, at i and i + n: every hit is an exact tie, which goes to the lower index.
@@ -130,9 +217,9 @@ TEST(BvhTraversal, DuplicateSpheresTieToTheLowerIndex) {
   int ill = 0;
   for (const Trees& t : all_trees(spheres)) {
     for_each_traversal(t, [&](const std::string& what, auto trace) {
-      const Frame frame = trace_frame_with(camera, trace);
-      EXPECT_EQ(mismatches(spheres, rays, frame.hits, refs, false, what, ill), 0) << what;
-      for (const Hit& h : frame.hits) ASSERT_TRUE(h.prim == kNoHit || h.prim < 500) << what;
+      const std::vector<Hit> hits = trace(rays);
+      EXPECT_EQ(mismatches(spheres, rays, hits, refs, false, what, ill), 0) << what;
+      for (const Hit& h : hits) ASSERT_TRUE(h.prim == kNoHit || h.prim < 500) << what;
     });
   }
 }
@@ -145,6 +232,15 @@ TEST(BvhTraversal, EmptyTreeMisses) {
       EXPECT_EQ(w.trace({}, ray).prim, kNoHit) << w.name;
     }
   }
+  const Ray one[] = {ray};
+  const RayPacket packet(one, ~LaneMask{0});
+  EXPECT_EQ(packet.valid, 1u);
+  for (const PacketTraversal& k : packet_traversals()) {
+    if (!k.supported()) continue;
+    PacketHits hits(packet);
+    k.trace({}, packet, hits);
+    EXPECT_EQ(hits[0].prim, kNoHit) << k.name;
+  }
 }
 
 TEST(BvhTraversal, WideRegistryHasAScalarFallback) {
@@ -152,6 +248,10 @@ TEST(BvhTraversal, WideRegistryHasAScalarFallback) {
   EXPECT_TRUE(find_wide_traversal("wide8_scalar")->supported());
   EXPECT_TRUE(fastest_wide_traversal().supported());
   EXPECT_EQ(find_wide_traversal("wide4"), nullptr);
+  ASSERT_NE(find_packet_traversal("packet16_scalar"), nullptr);
+  EXPECT_TRUE(find_packet_traversal("packet16_scalar")->supported());
+  EXPECT_TRUE(fastest_packet_traversal().supported());
+  EXPECT_EQ(find_packet_traversal("packet8"), nullptr);
 }
 
 }  // namespace

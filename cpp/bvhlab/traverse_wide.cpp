@@ -27,23 +27,6 @@ inline void sort_by_entry(int k, float* dist, uint32_t* lanes) {
   }
 }
 
-/* A leaf's spheres in the build's baseline instruction set. The entry points below are compiled
-   for AVX2 and AVX-512, which have FMA; where the baseline has none (a portable build), GCC
-   would contract intersect()'s products and sums there and nowhere else, and t would differ from
-   the float brute force in the last bit. So there the leaf test stays a call; where the baseline
-   has FMA (-march=native), every copy is contracted alike and it inlines. */
-template <class Stats>
-#ifdef __FMA__
-inline
-#else
-[[gnu::noinline]]
-#endif
-    void
-    test_leaf(const WideView& w, uint32_t first, uint32_t count, const Ray& ray, Hit& best,
-              Stats& stats) {
-  test_bvh_leaf(w.prim_ids, w.leaf_spheres, first, count, ray, best, stats);
-}
-
 /* The loop, shared by every node test; each entry point below flattens it into its own
    instruction set, so the kernel inlines. */
 template <class Kernel, class Stats>
@@ -75,7 +58,7 @@ inline Hit trace_wide(const WideView& w, const Ray& ray, Stats& stats) {
         continue;
       }
       ++stats.nodes_visited;
-      test_leaf(w, node.ref[lanes[0]], node.count[lanes[0]], ray, best, stats);
+      test_bvh_leaf(w.prim_ids, w.leaf_spheres, node.ref[lanes[0]], node.count[lanes[0]], ray, best, stats);
     }
     for (;;) {
       if (size == 0) return best;
@@ -86,7 +69,7 @@ inline Hit trace_wide(const WideView& w, const Ray& ray, Stats& stats) {
         break;
       }
       ++stats.nodes_visited;
-      test_leaf(w, p.ref, p.count, ray, best, stats);
+      test_bvh_leaf(w.prim_ids, w.leaf_spheres, p.ref, p.count, ray, best, stats);
     }
   }
 }

@@ -6,6 +6,7 @@
 #include "bvhlab/parallel.h"
 #include "bvhlab/trace_rays.h"
 #include "bvhlab/traverse_bvh.h"
+#include "bvhlab/traverse_packet.h"
 #include "bvhlab/traverse_wide.h"
 #include "embree/embree_spheres.h"
 
@@ -56,7 +57,8 @@ class CompleteTreeAccel final : public Accel {
   const Traversal* traversal_;
 };
 
-/* An explicit BVH, traversed as a binary tree or collapsed to 8-wide nodes. */
+/* An explicit BVH, traversed as a binary tree (a ray or a 4x4 packet at a time) or collapsed to
+   8-wide nodes. */
 class BvhAccel final : public Accel {
  public:
   explicit BvhAccel(const RenderRequest& r) {
@@ -66,7 +68,9 @@ class BvhAccel final : public Accel {
                  [&](std::size_t i) { boxes[i] = bounds(r.scene->sphere(params, i)); });
     bvh_ = r.bvh_builder->build(boxes, r.bvh_config);
     std::vector<Aabb>().swap(boxes);
-    if (r.traversal != "binary") {
+    packet_traversal_ = r.traversal == "packet16" ? &fastest_packet_traversal()
+                                                  : find_packet_traversal(r.traversal);
+    if (r.traversal != "binary" && packet_traversal_ == nullptr) {
       wide_ = collapse_to_wide(bvh_);
       wide_traversal_ = r.traversal == "wide8" ? &fastest_wide_traversal()
                                                : find_wide_traversal(r.traversal);
@@ -78,6 +82,7 @@ class BvhAccel final : public Accel {
                  [&](std::size_t i) { leaf_spheres_[i] = r.scene->sphere(params, prims[i]); });
   }
   Frame trace(const Camera& c, int threads) const override {
+    if (packet_traversal_) return trace_frame_packets(binary(), c, *packet_traversal_, threads);
     if (wide_traversal_)
       return trace_frame_with(c, [&](const Ray& ray) { return wide_traversal_->trace(wide(), ray); },
                               threads);
@@ -85,7 +90,9 @@ class BvhAccel final : public Accel {
                             threads);
   }
   bool trace_counted(const Camera& c, int threads, Frame& f, FrameCost& cost) const override {
-    if (wide_traversal_)
+    if (packet_traversal_)
+      f = trace_frame_packets_counted(binary(), c, *packet_traversal_, cost, threads);
+    else if (wide_traversal_)
       f = trace_frame_counted_with(
           c, cost,
           [&](const Ray& ray, TraversalStats& s) { return wide_traversal_->trace_counted(wide(), ray, s); },
@@ -108,6 +115,7 @@ class BvhAccel final : public Accel {
   Bvh bvh_;
   WideBvh wide_;
   const WideTraversal* wide_traversal_ = nullptr;
+  const PacketTraversal* packet_traversal_ = nullptr;
   std::vector<Sphere> leaf_spheres_;
 };
 

@@ -48,6 +48,8 @@ def test_every_builder_and_traversal_gives_the_same_image(builder: str, traversa
     ["--builder", "sah_binned"], ["--builder", "sah_sweep", "--traversal", "binary"],
     ["--builder", "lbvh", "--traversal", "wide8_scalar", "--leaf-size", "1"],
     ["--builder", "sah_binned", "--bins", "8", "--leaf-size", "16"],
+    ["--builder", "lbvh", "--traversal", "packet16_scalar"], ["--builder", "sah_binned", "--traversal", "packet16"],
+    ["--builder", "sah_sweep", "--traversal", "wide8"],
     ["--embree"], ["--embree", "--traversal", "rtcIntersect16"],
 ])
 def test_explicit_bvhs_and_embree_give_the_same_image(args: list[str]) -> None:
@@ -56,11 +58,19 @@ def test_explicit_bvhs_and_embree_give_the_same_image(args: list[str]) -> None:
     assert json.loads(result.stdout)["checksum"] == 3728103
 
 
+def test_packets_cover_images_not_made_of_whole_tiles() -> None:
+    size = ["--spheres", "1000", "--width", "98", "--height", "61", "--builder", "sah_binned"]
+    sums = {json.loads(render(*size, "--traversal", t).stdout)["checksum"]
+            for t in ("binary", "packet16", "packet16_scalar")}
+    assert len(sums) == 1
+
+
 def test_list_names_everything_a_script_can_sweep() -> None:
     listed = json.loads(render("--list").stdout)
     assert {"uniform", "clustered", "mixed_radii", "ground"} <= set(listed["scenes"])
     assert {"homework", "sah_binned", "sah_sweep", "lbvh"} <= set(listed["builders"])
-    assert "recursive" in listed["traversals"] and "wide8" in listed["bvh_traversals"]
+    assert "recursive" in listed["traversals"]
+    assert {"binary", "packet16", "packet16_scalar", "wide8"} <= set(listed["bvh_traversals"])
     assert listed["embree_traversals"] == ["rtcIntersect1", "rtcIntersect16"]
 
 

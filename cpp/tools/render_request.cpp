@@ -8,6 +8,7 @@
 
 #include "bvhlab/json.h"
 #include "bvhlab/memory.h"
+#include "bvhlab/traverse_packet.h"
 #include "bvhlab/traverse_wide.h"
 #include "bvhlab/tuned.h"
 
@@ -28,9 +29,12 @@ std::vector<std::string_view> builder_names() {
   return names;
 }
 
-/* The explicit BVH's traversals: binary, and 8-wide with the fastest node test or a named one. */
+/* The explicit BVH's traversals: binary, 4x4-ray packets and 8-wide, each of the last two with
+   the fastest kernel this CPU has or a named one. */
 std::vector<std::string_view> bvh_traversal_names() {
-  std::vector<std::string_view> names{"binary", "wide8"};
+  std::vector<std::string_view> names{"binary", "packet16"};
+  for (const PacketTraversal& t : packet_traversals()) names.push_back(t.name);
+  names.push_back("wide8");
   for (const WideTraversal& w : wide_traversals()) names.push_back(w.name);
   return names;
 }
@@ -110,7 +114,7 @@ Options render_options() {
               (tuned ? " (tuned: " + tuned->source.string() + ")" : std::string()));
   o.value("traversal", "", "traversal: " + join(traversal_names()) + " for the homework's tree (default " +
                                std::string(kDefaultTraversal) + "); " + join(bvh_traversal_names()) +
-                               " for an explicit BVH (default wide8); " + join(kEmbreeTraversals) +
+                               " for an explicit BVH (default packet16); " + join(kEmbreeTraversals) +
                                " with --embree");
   o.value("slab", std::string(kDefaultSlab), "box test: " + join(slab_names()));
   o.value("threads", "1", "threads for the build and the trace (the same image for any count)");
@@ -139,10 +143,11 @@ RenderRequest render_request(const Options& opt) {
     if (r.traversal.empty()) r.traversal = kEmbreeTraversals.front();
     require_known("traversal", r.traversal, kEmbreeTraversals);
   } else if (r.bvh_builder != nullptr) {
-    if (r.traversal.empty()) r.traversal = "wide8";
+    if (r.traversal.empty()) r.traversal = "packet16";
     require_known("traversal", r.traversal, bvh_traversal_names());
-    if (r.traversal != "binary" && r.traversal != "wide8" &&
-        !find_wide_traversal(r.traversal)->supported())
+    const WideTraversal* wide = find_wide_traversal(r.traversal);
+    const PacketTraversal* packet = find_packet_traversal(r.traversal);
+    if ((wide != nullptr && !wide->supported()) || (packet != nullptr && !packet->supported()))
       throw UsageError("--traversal " + r.traversal + " needs an instruction set this CPU lacks");
   } else {
     if (r.traversal.empty()) r.traversal = kDefaultTraversal;

@@ -1,7 +1,8 @@
 // Intel Embree 3 as the baseline (issue 5, item 4): its build (one thread) and its traces, single
 // rays (rtcIntersect1) and 16-ray packets (rtcIntersect16 over 4x4 tiles), beside bvhlab's
-// homework build and its recursive and near-child-first traversals, on the same scene and rays,
-// in one run. Embree's image is checked first: the reference checksum up to N = 10^4, and above
+// homework build and its recursive and near-child-first traversals, and beside bvhlab's explicit
+// BVHs (their builds, and their traces by 4x4 packets with the fastest kernel this CPU has), on
+// the same scene and rays, in one run. Embree's image is checked first: the reference checksum up to N = 10^4, and above
 // it at least 99.99% of pixels naming the sphere bvhlab's homework tree names.
 
 #include <cstdio>
@@ -12,6 +13,7 @@
 #include "bench/harness.h"
 #include "bench/timed.h"
 #include "bvhlab/quality.h"
+#include "bvhlab/traverse_packet.h"
 #include "embree/embree_spheres.h"
 
 namespace bvhlab::bench {
@@ -95,6 +97,9 @@ void register_all(ExperimentArgs& args) {
   // builds at 10^7 take seconds each (homework_table times the homework's there).
   const uint64_t builds_up_to = args.integers("builds_up_to", {UINT64_MAX})[0];
   const auto traversals = args.words("traversals", {"recursive", "ordered_axis"});
+  // Explicit BVHs (default configuration), each built and traced up to builds_up_to; above it
+  // only the first is, for its trace (a sweep-SAH build at 10^7 takes a quarter of a minute).
+  const auto bvh_names = args.words("bvh_builders", {"sah_binned", "sah_sweep"});
   args.reject_unused();
   std::vector<Quality> qualities;
   for (const std::string& word : quality_words) {
@@ -105,7 +110,10 @@ void register_all(ExperimentArgs& args) {
     }
   }
   for (const std::string& name : traversals) traversal_named(name);
+  std::vector<const BvhBuilderInfo*> bvh_builders;
+  for (const std::string& name : bvh_names) bvh_builders.push_back(&bvh_builder_named(name));
   const BuilderInfo& homework = builder_named("homework");
+  const PacketTraversal& packets = fastest_packet_traversal();
 
   // One thread for every Embree measurement; the verbose device's builds are never timed.
   static const embree::Device timed_device(embree::Config{Quality::medium, 1, false});
@@ -139,6 +147,37 @@ void register_all(ExperimentArgs& args) {
                       time_trace(state, *p, traversal);
                       set_counters(state, counters);
                       state.counters["sah"] = sah;
+                      state.counters["agreement"] = 1.0;
+                    })
+          ->Unit(benchmark::kMillisecond);
+    }
+
+    for (std::size_t b = 0; b < bvh_builders.size(); ++b) {
+      if (b > 0 && n > builds_up_to) continue;
+      const BvhBuilderInfo& builder = *bvh_builders[b];
+      progress("N = " + count(n) + ": " + std::string(builder.name) + " tree and its image");
+      auto v = std::make_shared<PreparedBvh>(prepare_bvh(n, builder));
+      const std::string name(builder.name);
+      require_reference_image(name + "/" + std::string(packets.name), n,
+                              trace_frame_packets(v->view(), Camera{}, packets));
+      if (n <= builds_up_to)
+        add_benchmark(bench_name("BM_Build", {{"builder", name}, {"n", count(n)}}),
+                      [n, &builder](benchmark::State& state) {
+                        time_bvh_build(state, n, builder, BvhConfig{});
+                      })
+            ->UseManualTime()
+            ->Unit(benchmark::kMillisecond);
+      add_benchmark(bench_name("BM_Trace", {{"builder", name},
+                                            {"traversal", std::string(packets.name)},
+                                            {"slab", "williams"},
+                                            {"n", count(n)}}),
+                    [v, &packets](benchmark::State& state) {
+                      const Camera camera;
+                      for (auto _ : state) {
+                        Frame frame = trace_frame_packets(v->view(), camera, packets);
+                        benchmark::DoNotOptimize(frame.hits.data());
+                        benchmark::ClobberMemory();
+                      }
                       state.counters["agreement"] = 1.0;
                     })
           ->Unit(benchmark::kMillisecond);

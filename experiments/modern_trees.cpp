@@ -20,13 +20,11 @@ namespace {
 
 /* One builder's trees over scene_of(n), built once for the trace benchmarks. */
 struct Variant {
-  Bvh bvh;
+  PreparedBvh binary;
   WideBvh wide;
-  std::vector<Sphere> leaf_spheres;
   BvhQuality quality;
 
-  BvhView view() const { return {bvh.nodes, bvh.prim_ids, leaf_spheres}; }
-  WideView wide_view() const { return {wide.nodes, wide.prim_ids, leaf_spheres}; }
+  WideView wide_view() const { return {wide.nodes, wide.prim_ids, binary.leaf_spheres}; }
 };
 
 /* A traversal of any kind as two functions of a camera: its frame, timed, and its frame with
@@ -142,35 +140,18 @@ void add_builder(uint64_t n, const BvhBuilderInfo& builder, const BvhConfig& con
                  const std::vector<const PacketTraversal*>& packets) {
   const std::string name(builder.name), leaf = std::to_string(config.max_leaf_size);
   progress("N = " + std::to_string(n) + ": " + name + " trees, images and quality");
-  const Scene& scene = scene_of(n);
-  std::vector<Aabb> boxes(n);
-  for (uint64_t i = 0; i < n; ++i) boxes[i] = bounds(scene.spheres[i]);
   auto v = std::make_shared<Variant>();
-  v->bvh = builder.build(boxes, config);
-  v->wide = collapse_to_wide(v->bvh);
-  v->leaf_spheres = bvh_leaf_spheres(v->bvh.prim_ids, scene.spheres);
-  v->quality = bvh_quality(v->bvh, scene.spheres);
+  v->binary = prepare_bvh(n, builder, config);
+  v->wide = collapse_to_wide(v->binary.bvh);
+  v->quality = bvh_quality(v->binary.bvh, scene_of(n).spheres);
   const Counters binary =
-      quality_counters(v->quality, double(v->bvh.nodes.size()), double(v->bvh.bytes()) / double(n));
+      quality_counters(v->quality, double(v->binary.bvh.nodes.size()), double(v->binary.bvh.bytes()) / double(n));
   const Counters wide = quality_counters(v->quality, double(v->wide.nodes.size()),
                                          double(v->wide.bytes()) / double(n));
-  // Warm: the boxes' and the leaf spheres' buffers are reused; the builder's own allocations
-  // (its Bvh and scratch) are part of what is timed.
   add_benchmark(
       bench_name("BM_Build", {{"builder", name}, {"leaf", leaf}, {"n", std::to_string(n)}}),
       [n, &builder, config, binary](benchmark::State& state) {
-        const Scene& scene = scene_of(n);
-        std::vector<Aabb> boxes(n);
-        std::vector<Sphere> leaf_spheres(n);
-        for (auto _ : state) {
-          state.SetIterationTime(seconds_of([&] {
-            for (uint64_t i = 0; i < n; ++i) boxes[i] = bounds(scene.spheres[i]);
-            const Bvh bvh = builder.build(boxes, config);
-            gather_bvh_spheres(bvh.prim_ids, scene.spheres, leaf_spheres);
-            benchmark::DoNotOptimize(bvh.nodes.data());
-          }));
-          benchmark::ClobberMemory();
-        }
+        time_bvh_build(state, n, builder, config);
         set_all(state, binary);
       })
       ->UseManualTime()
@@ -180,13 +161,13 @@ void add_builder(uint64_t n, const BvhBuilderInfo& builder, const BvhConfig& con
                  {{"builder", name}, {"leaf", leaf}, {"width", "8"}, {"n", std::to_string(n)}}),
       [v, wide](benchmark::State& state) {
         for (auto _ : state) {
-          WideBvh w = collapse_to_wide(v->bvh);
+          WideBvh w = collapse_to_wide(v->binary.bvh);
           benchmark::DoNotOptimize(w.nodes.data());
         }
         set_all(state, wide);
       })
       ->Unit(benchmark::kMillisecond);
-  const BvhView view = v->view();
+  const BvhView view = v->binary.view();
   add_trace(
       n, name, v,
       per_ray("binary", [fn = &trace_bvh_fast, view](const Ray& r) { return fn(view, r); },

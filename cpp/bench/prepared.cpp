@@ -40,6 +40,16 @@ Prepared prepare(uint64_t n, std::string_view builder, const BuildConfig& config
   return p;
 }
 
+PreparedBvh prepare_bvh(uint64_t n, const BvhBuilderInfo& builder, const BvhConfig& config,
+                        std::string_view family) {
+  const Scene& scene = scene_of(n, family);
+  std::vector<Aabb> boxes(n);
+  for (uint64_t i = 0; i < n; ++i) boxes[i] = bounds(scene.spheres[i]);
+  PreparedBvh p{builder.build(boxes, config), {}};
+  p.leaf_spheres = bvh_leaf_spheres(p.bvh.prim_ids, scene.spheres);
+  return p;
+}
+
 const ReferenceImage& reference_image(uint64_t n, std::string_view family) {
   static std::map<std::pair<uint64_t, std::string>, ReferenceImage> images;
   const std::pair<uint64_t, std::string> key{n, std::string(family)};
@@ -93,6 +103,11 @@ const Traversal& traversal_named(std::string_view name, std::string_view slab) {
   if (const Traversal* t = find_traversal(name, slab)) return *t;
   usage_error("unknown traversal '" + std::string(name) + "' with box test '" +
               std::string(slab) + "'");
+}
+
+const BvhBuilderInfo& bvh_builder_named(std::string_view name) {
+  if (const BvhBuilderInfo* b = find_bvh_builder(name)) return *b;
+  usage_error("unknown builder '" + std::string(name) + "'");
 }
 
 }  // namespace bvhlab::bench

@@ -7,8 +7,10 @@
 #include <string_view>
 
 #include "bvhlab/build.h"
+#include "bvhlab/bvh.h"
 #include "bvhlab/scene.h"
 #include "bvhlab/trace.h"
+#include "bvhlab/traverse_bvh.h"
 
 namespace bvhlab::bench {
 
@@ -32,6 +34,18 @@ void fill_slots(const Scene& scene, std::span<Node> slots, int threads = 1);
 Prepared prepare(uint64_t n, std::string_view builder, const BuildConfig& config = {},
                  std::string_view family = "uniform");
 
+/* An explicit BVH over scene_of(n, family) and its leaf-ordered spheres. */
+struct PreparedBvh {
+  Bvh bvh;
+  std::vector<Sphere> leaf_spheres;
+
+  BvhView view() const { return {bvh.nodes, bvh.prim_ids, leaf_spheres}; }
+};
+
+/* Builds `builder` over scene_of(n, family); not cached. */
+PreparedBvh prepare_bvh(uint64_t n, const BvhBuilderInfo& builder, const BvhConfig& config = {},
+                        std::string_view family = "uniform");
+
 /* The checksum and hit count of the reference image at n: the homework tree, recursive traversal
    and Williams test, itself checked against double-precision brute force on a sample of pixels.
    Made once per n. Exits with status 3 if the sample disagrees. */
@@ -49,5 +63,6 @@ void require_reference_image(std::string_view variant, uint64_t n, const Frame& 
 /* The named builder and traversal, or a usage error naming the unknown one. */
 const BuilderInfo& builder_named(std::string_view name);
 const Traversal& traversal_named(std::string_view name, std::string_view slab = kDefaultSlab);
+const BvhBuilderInfo& bvh_builder_named(std::string_view name);
 
 }  // namespace bvhlab::bench

@@ -66,6 +66,24 @@ void time_build(benchmark::State& state, uint64_t n, const BuilderInfo& builder,
   state.counters["n"] = double(n);
 }
 
+void time_bvh_build(benchmark::State& state, uint64_t n, const BvhBuilderInfo& builder,
+                    const BvhConfig& config, std::string_view family) {
+  const Scene& scene = scene_of(n, family);
+  std::vector<Aabb> boxes(n);
+  std::vector<Sphere> leaf_spheres(n);
+  for (auto _ : state) {
+    state.SetIterationTime(seconds_of([&] {
+      for (uint64_t i = 0; i < n; ++i) boxes[i] = bounds(scene.spheres[i]);
+      const Bvh bvh = builder.build(boxes, config);
+      gather_bvh_spheres(bvh.prim_ids, scene.spheres, leaf_spheres);
+      benchmark::DoNotOptimize(bvh.nodes.data());
+    }));
+    benchmark::DoNotOptimize(leaf_spheres.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["n"] = double(n);
+}
+
 void time_trace(benchmark::State& state, const Prepared& prepared, const Traversal& traversal,
                 int threads) {
   const Camera camera;

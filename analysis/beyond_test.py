@@ -6,6 +6,7 @@ import json
 import math
 import statistics
 
+import pandas as pd
 import pytest
 
 from analysis import (goals, load, table_break_even, table_embree, table_modern_trees,
@@ -47,10 +48,20 @@ def test_embree_goals_met_missed_or_not_measured():
     assert [g.status for g in table_embree.goals_of(t)] == [goals.UNMEASURED] * 4
     big = t.copy()
     big.loc[big["n"] == big["n"].max(), "n"] = 10**6
-    status = [g.status for g in table_embree.goals_of(big)]
-    assert status[0] == goals.MISSED and status[1] == goals.UNMEASURED  # 1.09x > 0.8x
-    alone = table_embree.goals_of(table_embree.table(_frame("embree")))
-    assert "Needs modern_trees.json" in alone[3].note
+    got = table_embree.goals_of(big)
+    assert got[1].status == goals.UNMEASURED
+    # The trace goal is judged on Embree's own run: its fastest bvhlab row, packets here.
+    same = big[(big["what"] == "trace") & (big["n"] == 10**6) & (big["source"] == "embree")
+               & ~big["config"].str.startswith("embree")]
+    fastest = same.loc[same["ratio"].idxmin()]
+    assert "packet16" in fastest.config and got[0].value == pytest.approx(fastest.ratio)
+    assert got[0].status == (goals.MET if fastest.ratio <= 0.8 else goals.MISSED)
+    best = got[3]  # sah_sweep's build, timed in Embree's run, so no cross-run caveat
+    assert best.status in (goals.MET, goals.MISSED) and "different runs" not in best.note
+    no_bvh = _frame("embree")
+    no_bvh = no_bvh[~no_bvh["builder"].isin(["sah_binned", "sah_sweep"])]
+    alone = table_embree.goals_of(table_embree.table(no_bvh))
+    assert "Needs sah_sweep in embree.json or modern_trees.json" in alone[3].note
 
 
 def test_goal_lines():
@@ -66,14 +77,18 @@ def test_modern_trees_table_and_ranking():
         _med("modern_trees", "BM_Trace/builder:sah_sweep/traversal:wide8_avx2/slab:williams/n:10000"))
     assert not math.isnan(r.collapse) and r.leaf == 4
     rank = table_modern_trees.ranking(t)
-    assert rank.points == 4 and rank.n == 100000 and rank.epo_rho == pytest.approx(1.0)
-    assert rank.epo_p == pytest.approx(2 / 24)  # exact: 2 of the 24 orders are as extreme
+    assert rank.points == 4 and rank.n == 100000
+    b = table_modern_trees.trees(t)
+    assert rank.epo_rho == pytest.approx(b["epo"].rank().corr(b["trace"].rank()))
+    assert rank.sah_rho == pytest.approx(b["sah_cost"].rank().corr(b["trace"].rank()))
+    x = pd.Series([1.0, 2.0, 3.0, 4.0])  # the same order: 1 of the 24 orders is as extreme each way
+    assert table_modern_trees.exact_p(x, x * 10) == pytest.approx((1.0, 2 / 24))
     assert table_modern_trees.smallest_p(4) == pytest.approx(1 / 12)
 
 
 def test_thread_speedup():
     t = table_threads.table(_frame("threads"))
-    r = t[(t["what"] == "trace") & (t["threads"] == 2)].iloc[0]
+    r = t[(t["config"] == "homework / recursive") & (t["threads"] == 2)].iloc[0]
     base = "BM_Trace/builder:homework/traversal:recursive/slab:williams/threads:{}/n:100000/real_time"
     assert r.speedup == pytest.approx(_med("threads", base.format(1)) / _med("threads", base.format(2)))
     assert r.speedup_lo <= r.speedup <= r.speedup_hi

@@ -1,5 +1,5 @@
-"""reports/figures/threads.png: speedup over one thread of the build and the trace, with 95%
-bootstrap intervals, against N; the ideal and the issue-5 goal dashed."""
+"""reports/figures/threads.png: speedup over one thread of each build and trace configuration,
+with 95% bootstrap intervals, against N; the ideal and the issue-5 goal dashed."""
 from __future__ import annotations
 
 import numpy as np
@@ -21,12 +21,12 @@ def figure(t: pd.DataFrame) -> Figure:
     ax.axhline(GOAL, color="black", linewidth=0.9, linestyle="--", label=f"goal {GOAL}× on 2")
     ax.axhline(1.0, color="grey", linewidth=0.6)
     i = 0
-    for (what, threads), s in sorted(multi.groupby(["what", "threads"])):
+    for (what, config, threads), s in sorted(multi.groupby(["what", "config", "threads"])):
         s = s.sort_values("n")
         err = np.vstack([s["speedup"] - s["speedup_lo"], s["speedup_hi"] - s["speedup"]])
-        ax.errorbar(s["n"] * (1 + 0.03 * (i - 0.5)), s["speedup"], yerr=err.clip(min=0),
+        ax.errorbar(s["n"] * (1 + 0.03 * (i - 1)), s["speedup"], yerr=err.clip(min=0),
                     marker=style.marker(i), color=style.colour(i),
-                    label=f"{what}, {threads} threads")
+                    label=f"{what} {config}, {threads} threads")
         i += 1
     if multi["n"].nunique() <= 1 and len(multi):
         n = multi["n"].iloc[0]
@@ -35,6 +35,6 @@ def figure(t: pd.DataFrame) -> Figure:
     ax.set_ylim(0, top * 1.15)
     ax.set_xlabel("spheres N")
     ax.set_ylabel("speedup over one thread")
-    ax.set_title("Every core: build (warm) and trace")
+    ax.set_title("Every core: builds (warm) and traces")
     ax.legend()
     return fig

@@ -40,7 +40,7 @@ REQUIRED: dict[str, list[tuple[str, dict]]] = {
 }
 # Experiments whose configurations are nested (each builder has its own traversals, leaf size,
 # box test): the grid checked is every configuration at every N of its family.
-NESTED = {"embree", "modern_trees", "scene_families"}
+NESTED = {"embree", "modern_trees", "scene_families", "threads"}
 # Configurations an experiment measures only up to some N (its file says which): they are left
 # out of the grid check, though REQUIRED still wants them present.
 SHORTER: dict[str, tuple[str, object]] = {"partition_vs_sort": ("builder", "sort")}

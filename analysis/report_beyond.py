@@ -44,8 +44,9 @@ def modern_trees(inp: Inputs, claims: dict[str, Claim]) -> list[str]:
 
 def threads(inp: Inputs, claims: dict[str, Claim]) -> list[str]:
     t = table_threads.table(inp.ours.frame("threads"))
-    return ["The homework's build (warm, breakpoint 8) and its recursive trace on 1 and 2 "
-            "threads (std::thread): the same tree and the same image for any thread count. "
+    return ["The homework's build (warm, breakpoint 8) and its traces, and the binned-SAH "
+            "tree's trace by 4x4 ray packets, on 1 and 2 threads (std::thread): the same tree "
+            "and the same image for any thread count. "
             "Speedup = one thread's median ÷ T threads' median, with a bootstrap interval.", "",
             *_show(inp, table_threads, fig_threads, t, "Speedup over one thread"), "",
             f"**Verdict**: {table_threads.verdict(t)}", "",

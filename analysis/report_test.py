@@ -177,9 +177,11 @@ def test_absent_experiments_are_not_run(made, tmp_path, capsys):
 def test_issue5_sections_follow_the_fixture(made):
     md = made["md"]
     embree = md.split("### 3.8 Embree alongside")[1].split("### 3.9")[0]
-    assert "**not measured**" in embree and "different runs" in embree  # quick: no 10^6
+    assert "**not measured**" in embree and "at the largest N measured (100,000)" in embree
     threads = md.split("### 3.10 Every core")[1].split("### 3.11")[0]
-    assert "- [x] trace speedup >= 1.8x" in threads and "- [ ] build speedup >= 1.8x" in threads
+    # One goal line per configuration: the homework build, its recursive trace, the packets'.
+    assert threads.count("- [") == 3 and "build speedup >= 1.8x on 2 cores (homework" in threads
+    assert "trace speedup >= 1.8x on 2 cores (sah_binned / packet16_avx512" in threads
     scenes = md.split("### 3.11 Scene families and break-even")[1].split("## 4.")[0]
     assert "ground: lbvh never" in scenes and "sah_binned at k >= 3.0 spp" in scenes
     assert "Spearman" in md and "- **(i) " in md and "pays off at" in md

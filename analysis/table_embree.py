@@ -116,26 +116,31 @@ def _largest(t: pd.DataFrame, what: str, pick) -> str:
 
 
 def goals_of(t: pd.DataFrame) -> list[goals.Goal]:
-    """The issue-5 goals against Embree, from table()."""
+    """The issue-5 goals against Embree, from table(): from rows of Embree's own run where it
+    has them (the goals ask for both side by side in one run), else from modern_trees'."""
     out = []
-    bvh = lambda s: s[~s["config"].str.startswith("embree")]  # noqa: E731
+    same_run = lambda s: s[s["source"] == NAME] if (s["source"] == NAME).any() else s  # noqa: E731
+    bvh = lambda s: same_run(s[~s["config"].str.startswith("embree")])  # noqa: E731
     for n in (10**6, 10**7):
         rows = bvh(t[(t["what"] == "trace") & (t["n"] == n)])
         note = "" if not rows.empty else _largest(t, "trace", bvh)
+        if not rows.empty and (rows["source"] != NAME).all():
+            note = f"From {MODERN}.json, another run than Embree's."
         out.append(goals.check(f"bvhlab's fastest trace <= 0.8x Embree's fastest single-thread "
                                f"trace at N = {fmt.count(n)}", _est(rows), 0.8, note=note))
     hw = lambda s: s[s["config"] == "homework"]  # noqa: E731
     rows = hw(t[(t["what"] == "build") & (t["n"] == 10**6)])
     out.append(goals.check("homework build at N = 1,000,000 <= 0.5x Embree's build", _est(rows),
                            0.5, note="" if not rows.empty else _largest(t, "build", hw)))
-    best = lambda s: s[s["config"].str.startswith(BEST_QUALITY)]  # noqa: E731
+    best = lambda s: same_run(s[s["config"].str.startswith(BEST_QUALITY)])  # noqa: E731
     rows = best(t[(t["what"] == "build") & (t["n"] == 10**6)])
-    cross = (f"{BEST_QUALITY} (build + collapse) from {MODERN}.json against Embree from "
-             f"{NAME}.json: both single-thread on this machine, but different runs.")
     if best(t).empty:
-        note = f"Needs {MODERN}.json beside {NAME}.json."
+        note = f"Needs {BEST_QUALITY} in {NAME}.json or {MODERN}.json."
     else:
-        note = ("" if not rows.empty else _largest(t, "build", best) + " ") + cross
+        note = "" if not rows.empty else _largest(t, "build", best)
+        if not rows.empty and (rows["source"] != NAME).all():
+            note += (f" {BEST_QUALITY} (build + collapse) from {MODERN}.json against Embree from "
+                     f"{NAME}.json: both single-thread on this machine, but different runs.")
     out.append(goals.check(f"best-quality builder ({BEST_QUALITY}) <= 1.0x Embree's build time "
-                           "at N = 1,000,000", _est(rows), 1.0, note=note))
+                           "at N = 1,000,000", _est(rows), 1.0, note=note.strip()))
     return out

@@ -1,6 +1,6 @@
-"""reports/tables/threads.md: the homework's build (warm) and trace on 1 and more threads:
-medians with 95% intervals and the speedup over one thread, with a bootstrap interval; and
-the issue-5 goal of at least 1.8x on 2 cores for build and for trace."""
+"""reports/tables/threads.md: each build (warm) and trace configuration on 1 and more threads:
+medians with 95% intervals and the speedup over one thread of the same configuration, with a
+bootstrap interval; and the issue-5 goal of at least 1.8x on 2 cores for build and for trace."""
 from __future__ import annotations
 
 import pandas as pd
@@ -12,31 +12,39 @@ GOAL = 1.8
 WHAT = {"BM_Build": "build", "BM_Trace": "trace"}
 
 
+def _config(family: str, g: pd.DataFrame) -> str:
+    builder = str(g["builder"].iloc[0])
+    return builder if family == "BM_Build" else f"{builder} / {g['traversal'].iloc[0]}"
+
+
 def table(df: pd.DataFrame) -> pd.DataFrame:
     rows = []
-    for (family, n), g in sorted(df.groupby(["family", "n"])):
-        if family not in WHAT:
-            continue
+    df = df[df["family"].isin(WHAT)]
+    keys = ["family", "builder", "traversal", "n"]
+    for _, g in sorted(df.fillna({"traversal": ""}).groupby(keys), key=lambda kv: kv[0]):
+        family, n = g["family"].iloc[0], g["n"].iloc[0]
         one = g.loc[g["threads"] == 1, "seconds"]
         for threads, sub in sorted(g.groupby("threads")):
             m = stats.median_ci(sub["seconds"])
             s = stats.speedup(sub["seconds"], one) if len(one) else stats.Estimate(*[float("nan")] * 3)
-            rows.append({"what": WHAT[family], "n": int(n), "threads": int(threads),
-                         "median": m.value, "lo": m.lo, "hi": m.hi, "speedup": s.value,
-                         "speedup_lo": s.lo, "speedup_hi": s.hi})
+            rows.append({"what": WHAT[family], "config": _config(family, g), "n": int(n),
+                         "threads": int(threads), "median": m.value, "lo": m.lo, "hi": m.hi,
+                         "speedup": s.value, "speedup_lo": s.lo, "speedup_hi": s.hi})
     return pd.DataFrame(rows)
 
 
 def markdown(t: pd.DataFrame) -> str:
-    header = ["", "N", "threads", "median [95% CI]", "speedup over 1 thread [95% CI]"]
-    rows = [[r.what, fmt.count(r.n), str(r.threads), fmt.seconds_ci(r.median, r.lo, r.hi),
+    header = ["", "configuration", "N", "threads", "median [95% CI]",
+              "speedup over 1 thread [95% CI]"]
+    rows = [[r.what, r.config, fmt.count(r.n), str(r.threads), fmt.seconds_ci(r.median, r.lo, r.hi),
              "1 (baseline)" if r.threads == 1 else
              fmt.ratio_ci(r.speedup, r.speedup_lo, r.speedup_hi)] for r in t.itertuples()]
-    return fmt.markdown_table(header, rows, align="llrrr")
+    return fmt.markdown_table(header, rows, align="lllrrr")
 
 
 def goals_of(t: pd.DataFrame) -> list[goals.Goal]:
-    """>= 1.8x on 2 threads, for build and for trace, at the largest N measured."""
+    """>= 1.8x on 2 threads at the largest N measured: one line per build and per trace
+    configuration."""
     out = []
     for what in ("build", "trace"):
         sub = t[(t["what"] == what) & (t["threads"] == 2)]
@@ -44,22 +52,21 @@ def goals_of(t: pd.DataFrame) -> list[goals.Goal]:
         if sub.empty:
             out.append(goals.check(text, None, GOAL, at_most=False))
             continue
-        r = sub.loc[sub["n"].idxmax()]
-        out.append(goals.check(f"{text} (N = {fmt.count(r.n)})",
-                               stats.Estimate(r.speedup, r.speedup_lo, r.speedup_hi), GOAL,
-                               at_most=False))
+        for config, g in sub.groupby("config"):
+            r = g.loc[g["n"].idxmax()]
+            out.append(goals.check(f"{text} ({config}, N = {fmt.count(r.n)})",
+                                   stats.Estimate(r.speedup, r.speedup_lo, r.speedup_hi), GOAL,
+                                   at_most=False))
     return out
 
 
 def verdict(t: pd.DataFrame) -> str:
     parts = []
-    for what in ("build", "trace"):
-        sub = t[(t["what"] == what) & (t["threads"] > 1)].sort_values("n")
-        if sub.empty:
-            continue
-        r = sub.iloc[-1]
-        parts.append(f"the {what} runs {fmt.ratio_ci(r.speedup, r.speedup_lo, r.speedup_hi)} "
-                     f"as fast on {r.threads} threads as on one at N = {fmt.count(r.n)} "
+    for (what, config), sub in t[t["threads"] > 1].groupby(["what", "config"], sort=False):
+        r = sub.sort_values("n").iloc[-1]
+        parts.append(f"the {what} ({config}) runs "
+                     f"{fmt.ratio_ci(r.speedup, r.speedup_lo, r.speedup_hi)} as fast on "
+                     f"{r.threads} threads as on one at N = {fmt.count(r.n)} "
                      f"({fmt.percent(r.speedup / r.threads)} parallel efficiency)")
     text = "; ".join(parts)
     return (text[:1].upper() + text[1:] + ".") if parts else "No multi-thread runs."

@@ -1,10 +1,12 @@
-// Every core: the homework build and the trace on 1 and 2 threads, side by side. Each thread
-// count must build the byte-identical tree and trace the identical image before it is timed.
+// Every core: the homework build and its traces, and the binned-SAH tree's trace by 4x4 ray
+// packets (bvhlab's fastest), on 1 and 2 threads, side by side. Each thread count must build the
+// byte-identical tree and trace the identical image before it is timed.
 
 #include <cstring>
 
 #include "bench/harness.h"
 #include "bench/timed.h"
+#include "bvhlab/traverse_packet.h"
 
 namespace bvhlab::bench {
 namespace {
@@ -15,9 +17,11 @@ void register_all(ExperimentArgs& args) {
   const auto names = args.words("traversals", {"recursive", "ordered_axis"});
   args.reject_unused();
   const BuilderInfo& builder = builder_named("homework");
+  const PacketTraversal& packets = fastest_packet_traversal();
   for (const uint64_t n : sizes) {
     progress("N = " + std::to_string(n) + ": the tree and image for every thread count");
     auto one = std::make_shared<Prepared>(prepare(n, "homework"));
+    auto sah = std::make_shared<PreparedBvh>(prepare_bvh(n, bvh_builder_named("sah_binned")));
     for (const uint64_t t : counts) {
       const int threads = int(t);
       const Prepared p = prepare(n, "homework", {kDefaultCutoff, threads});
@@ -44,6 +48,23 @@ void register_all(ExperimentArgs& args) {
             ->UseRealTime()
             ->Unit(benchmark::kMillisecond);
       }
+      const std::string packet_name(packets.name);
+      require_reference_image("sah_binned/" + packet_name + " on " + std::to_string(threads) +
+                                  " threads",
+                              n, trace_frame_packets(sah->view(), Camera{}, packets, threads));
+      add_benchmark(bench_name("BM_Trace", {{"builder", "sah_binned"}, {"traversal", packet_name},
+                                            {"slab", "williams"}, {"threads", std::to_string(t)},
+                                            {"n", std::to_string(n)}}),
+                    [sah, &packets, threads](benchmark::State& state) {
+                      const Camera camera;
+                      for (auto _ : state) {
+                        Frame frame = trace_frame_packets(sah->view(), camera, packets, threads);
+                        benchmark::DoNotOptimize(frame.hits.data());
+                        benchmark::ClobberMemory();
+                      }
+                    })
+          ->UseRealTime()
+          ->Unit(benchmark::kMillisecond);
     }
   }
 }

@@ -14,7 +14,7 @@ GOAL = {"build": 0.5, "trace": 0.8}
 
 
 def _panel(ax, t: pd.DataFrame, what: str) -> None:
-    sub = t[t["what"] == what]
+    sub = t[(t["what"] == what) & (t["config"] != t["base"])]  # the baseline is the 1x line
     configs = sorted(set(sub["config"]), key=lambda c: (c.startswith("embree"), c))
     ax.axhline(1.0, color="grey", linewidth=0.9, linestyle=":")
     ax.axhline(GOAL[what], color="black", linewidth=0.9, linestyle="--",

@@ -32,9 +32,12 @@ def embree(inp: Inputs, claims: dict[str, Claim]) -> list[str]:
 
 def modern_trees(inp: Inputs, claims: dict[str, Claim]) -> list[str]:
     t = table_modern_trees.table(inp.ours.frame("modern_trees"))
-    return ["Binned SAH, full-sweep SAH and LBVH (Morton codes) with leaves of up to 4 spheres "
-            "beside the homework tree; each traced by a binary stack traversal and, collapsed to "
-            "8-wide nodes, by the 8-wide node tests (AVX-512, AVX2, scalar). SAH cost and EPO "
+    leaves = sorted({int(v) for v in t.loc[t["builder"] != "homework", "leaf"]})
+    return [f"Binned SAH, full-sweep SAH and LBVH (Morton codes) with leaves of up to "
+            f"{' or '.join(map(str, leaves))} spheres beside the homework tree; each traced by a "
+            "binary stack traversal, by 4x4 ray packets down the binary tree (AVX-512 where the "
+            "CPU has it, and a portable loop over the lanes) and, collapsed to 8-wide nodes, by "
+            "the 8-wide node tests (AVX-512, AVX2, scalar). SAH cost and EPO "
             "(Aila et al. 2013; ± its sampling standard error) are the trees' own; the collapse "
             "keeps the leaves, so they are the same for both forms.", "",
             *_show(inp, table_modern_trees, fig_modern_trees, t, "Today's trees"), "",

@@ -24,7 +24,8 @@ def _sel(df: pd.DataFrame, family: str, **where: object) -> pd.DataFrame:
 
 
 def _row(what: str, n: int, config: str, source: str, v: pd.Series, base: pd.Series,
-         base_name: str, agreement: float = np.nan, extra: pd.Series | None = None) -> dict:
+         base_name: str, agreement: float = np.nan, extra: pd.Series | None = None,
+         sah: float = np.nan) -> dict:
     m = stats.median_ci(v if extra is None else v.to_numpy() + np.median(extra))
     if extra is None:
         r = stats.ratio_ci(v, base)
@@ -32,7 +33,7 @@ def _row(what: str, n: int, config: str, source: str, v: pd.Series, base: pd.Ser
         r = stats.ratio_of_sums_ci(v, extra, base, np.zeros(len(base)))
     return {"what": what, "n": int(n), "config": config, "source": source, "median": m.value,
             "lo": m.lo, "hi": m.hi, "base": base_name, "ratio": r.value, "ratio_lo": r.lo,
-            "ratio_hi": r.hi, "agreement": agreement}
+            "ratio_hi": r.hi, "agreement": agreement, "sah": sah}
 
 
 def fastest_embree(embree: pd.DataFrame, n: int) -> tuple[str, pd.Series]:
@@ -42,12 +43,19 @@ def fastest_embree(embree: pd.DataFrame, n: int) -> tuple[str, pd.Series]:
     return str(mode), tr.loc[tr["traversal"] == mode, "seconds"]
 
 
+def _sah(g: pd.DataFrame) -> float:
+    """The tree's SAH in Embree's cost model (quality_wide.h), where the run measured it."""
+    return float(g["embree_sah"].median()) if "embree_sah" in g and g["embree_sah"].notna().any() \
+        else np.nan
+
+
 def _build_rows(embree: pd.DataFrame, modern: pd.DataFrame | None, n: int) -> list[dict]:
-    base = _sel(embree, "BM_Build", builder=BASE_BUILD, n=n)["seconds"]
-    rows = []
+    base_rows = _sel(embree, "BM_Build", builder=BASE_BUILD, n=n)
+    base = base_rows["seconds"]
+    rows = [_row("build", n, BASE_BUILD, NAME, base, base, BASE_BUILD, sah=_sah(base_rows))]
     for builder in sorted(set(_sel(embree, "BM_Build", n=n)["builder"]) - {BASE_BUILD}):
-        v = _sel(embree, "BM_Build", builder=builder, n=n)["seconds"]
-        rows.append(_row("build", n, builder, NAME, v, base, BASE_BUILD))
+        g = _sel(embree, "BM_Build", builder=builder, n=n)
+        rows.append(_row("build", n, builder, NAME, g["seconds"], base, BASE_BUILD, sah=_sah(g)))
     if modern is not None:
         for builder in sorted(set(_sel(modern, "BM_Build", n=n)["builder"]) - {"homework"}):
             v = _sel(modern, "BM_Build", builder=builder, n=n)["seconds"]
@@ -93,11 +101,13 @@ def table(embree: pd.DataFrame, modern: pd.DataFrame | None = None) -> pd.DataFr
 
 def markdown(t: pd.DataFrame) -> str:
     header = ["N", "", "configuration", "run", "median [95% CI]", "Embree baseline",
-              "÷ Embree [95% CI]", "image agreement"]
+              "÷ Embree [95% CI]", "image agreement", "SAH, Embree's model"]
     rows = [[fmt.count(r.n), r.what, r.config, r.source, fmt.seconds_ci(r.median, r.lo, r.hi),
-             r.base, fmt.ratio_ci(r.ratio, r.ratio_lo, r.ratio_hi),
-             fmt.percent(r.agreement, 5)] for r in t.itertuples()]
-    return fmt.markdown_table(header, rows, align="llll" + "rlrr")
+             r.base, "1 (baseline)" if r.config == r.base else
+             fmt.ratio_ci(r.ratio, r.ratio_lo, r.ratio_hi),
+             fmt.percent(r.agreement, 5), "" if np.isnan(r.sah) else f"{r.sah:.1f}"]
+            for r in t.itertuples()]
+    return fmt.markdown_table(header, rows, align="llll" + "rlrrr")
 
 
 def _est(rows: pd.DataFrame) -> stats.Estimate | None:
@@ -141,6 +151,28 @@ def goals_of(t: pd.DataFrame) -> list[goals.Goal]:
         if not rows.empty and (rows["source"] != NAME).all():
             note += (f" {BEST_QUALITY} (build + collapse) from {MODERN}.json against Embree from "
                      f"{NAME}.json: both single-thread on this machine, but different runs.")
-    out.append(goals.check(f"best-quality builder ({BEST_QUALITY}) <= 1.0x Embree's build time "
-                           "at N = 1,000,000", _est(rows), 1.0, note=note.strip()))
+    out.append(_quality_goal(t, rows, note.strip()))
     return out
+
+
+def _quality_goal(t: pd.DataFrame, rows: pd.DataFrame, note: str) -> goals.Goal:
+    """Build time <= Embree's with an SAH (Embree's cost model) no higher than its tree's: missed
+    if either fails. The note names each bvhlab builder's ratio and SAH beside Embree's."""
+    text = (f"best-quality builder ({BEST_QUALITY}) <= 1.0x Embree's build time at N = "
+            "1,000,000, with an SAH cost no higher than Embree's tree")
+    builds = t[(t["what"] == "build") & (t["n"] == 10**6) & (t["source"] == NAME)]
+    base = builds[builds["config"] == BASE_BUILD]
+    est = _est(rows)
+    if est is None or base.empty or rows["sah"].isna().all():
+        return goals.check(text, est, 1.0, note=note)
+    embree_sah = float(base["sah"].iloc[0])
+    sah = float(rows.loc[rows["ratio"].idxmin(), "sah"])
+    others = [f"{r.config} {fmt.ratio(r.ratio)} with SAH {r.sah:.1f}"
+              for r in builds.itertuples()
+              if r.config not in (BASE_BUILD, "homework") and not np.isnan(r.sah)]
+    note = (f"{note} SAH in Embree's cost model: {BEST_QUALITY} {sah:.1f}, Embree {embree_sah:.1f}"
+            f" ({', '.join(others)}).").strip()
+    g = goals.check(text, est, 1.0, note=note)
+    if sah > embree_sah:
+        return goals.Goal(g.text, goals.MISSED, g.value, g.lo, g.hi, g.note)
+    return g

@@ -12,6 +12,7 @@ add_library(bvhlab STATIC
   bvhlab/traverse_wide.cpp
   bvhlab/traverse_packet.cpp
   bvhlab/quality_bvh.cpp
+  bvhlab/quality_wide.cpp
   bvhlab/memory.cpp
   bvhlab/quality.cpp
   bvhlab/scene.cpp

@@ -13,6 +13,7 @@
 #include "bench/harness.h"
 #include "bench/timed.h"
 #include "bvhlab/quality.h"
+#include "bvhlab/quality_wide.h"
 #include "bvhlab/traverse_packet.h"
 #include "embree/embree_spheres.h"
 
@@ -160,10 +161,13 @@ void register_all(ExperimentArgs& args) {
       const std::string name(builder.name);
       require_reference_image(name + "/" + std::string(packets.name), n,
                               trace_frame_packets(v->view(), Camera{}, packets));
+      // Its SAH in Embree's cost model (quality_wide.h), beside Embree's own embree_sah.
+      const double sah = embree_scale_sah(collapse_to_wide(v->bvh));
       if (n <= builds_up_to)
         add_benchmark(bench_name("BM_Build", {{"builder", name}, {"n", count(n)}}),
-                      [n, &builder](benchmark::State& state) {
+                      [n, &builder, sah](benchmark::State& state) {
                         time_bvh_build(state, n, builder, BvhConfig{});
+                        state.counters["embree_sah"] = sah;
                       })
             ->UseManualTime()
             ->Unit(benchmark::kMillisecond);

@@ -44,8 +44,11 @@ struct BvhConfig {
   /* Every node of at most this many primitives is a leaf, and no leaf holds more (1 to
      kMaxLeafSize). Leaves are not ended earlier by the SAH's leaf cost: with quality.h's
      constants (a box test and a sphere test cost 1 each) it splits nearly every pair, which
-     doubles the node count and traces slower here (30 MB instead of 12 MB of nodes at 10^6). */
-  uint32_t max_leaf_size = 4;
+     doubles the node count and traces slower here (30 MB instead of 12 MB of nodes at 10^6).
+     Eight by default: a packet (packet.h) tests a leaf's spheres a SIMD step each, so fewer,
+     fuller leaves trace faster (at 10^6, 31 ms against 36 ms with four), and Embree's cost model
+     charges a block of up to eight spheres once (quality_wide.h). */
+  uint32_t max_leaf_size = 8;
   /* Centroid bins per axis of the binned SAH builder (8 to 32); the others ignore it. */
   uint32_t bins = 16;
 

@@ -41,9 +41,9 @@ TEST(BvhQuality, ShapeCountsAddUp) {
     uint64_t prims = 0;
     for (std::size_t k = 0; k < q.leaf_sizes.size(); ++k) prims += k * q.leaf_sizes[k];
     EXPECT_EQ(prims, boxes.size());
-    EXPECT_LE(q.leaf_sizes.size(), 5u);
+    EXPECT_LE(q.leaf_sizes.size(), BvhConfig{}.max_leaf_size + 1u);
     EXPECT_DOUBLE_EQ(q.bytes_per_sphere, double(bvh.bytes()) / 4096);
-    EXPECT_GT(q.depth, 9);
+    EXPECT_GT(q.depth, 8);
     EXPECT_GT(q.epo, 0);
   }
 }

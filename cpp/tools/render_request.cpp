@@ -105,7 +105,9 @@ Options render_options() {
   o.value("width", "512", "image width in pixels");
   o.value("height", "512", "image height in pixels");
   o.value("builder", std::string(builders().front().name), "tree builder: " + join(builder_names()));
-  o.value("leaf-size", "4", "most spheres a leaf of an explicit BVH holds, 1 to 16");
+  o.value("leaf-size", std::to_string(BvhConfig{}.max_leaf_size),
+          "most spheres a leaf of an explicit BVH holds, 1 to " +
+              std::to_string(BvhConfig::kMaxLeafSize));
   o.value("bins", "16", "binned SAH's bins per axis, 8 to 32");
   o.flag("embree", "trace the same scene with Intel Embree instead (one build thread)");
   const auto tuned = tuned_cutoff();

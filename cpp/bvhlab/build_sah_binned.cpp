@@ -6,54 +6,17 @@
 // one pass bins all three axes, in SSE lanes. Where no axis has an extent (all centroids equal), or
 // below kMedianDepth, a node is split at the object median of its centroids' longest axis.
 
-#include <immintrin.h>
 #include <algorithm>
-
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "bvh_top_down.h"
+#include "prim_ref.h"
 
 namespace bvhlab {
 
 namespace {
-
-/* A primitive's box in SSE lanes 1 to 3 (x, y, z), 32 bytes, so that binning and bounds are two
-   vector operations a primitive. Lane 0 of lo holds the index's bits (below 2^30) with bit 30
-   set, which makes them a normal float or NaN: small integers' bits are denormals, which are
-   slow in arithmetic. No result read below comes from lane 0. */
-struct PrimRef {
-  __m128 lo, hi;
-
-  static constexpr uint32_t kTag = 1u << 30;
-  uint32_t id() const { return uint32_t(_mm_cvtsi128_si32(_mm_castps_si128(lo))) & (kTag - 1); }
-  /* Twice the centroid, lane 0 cleared. */
-  __m128 centroid2() const {
-    return _mm_and_ps(_mm_add_ps(lo, hi), _mm_castsi128_ps(_mm_setr_epi32(0, -1, -1, -1)));
-  }
-};
-
-inline float lane(__m128 v, int i) {
-  alignas(16) float f[4];
-  _mm_store_ps(f, v);
-  return f[i];
-}
-
-struct Box4 {
-  __m128 lo = _mm_set1_ps(std::numeric_limits<float>::infinity());
-  __m128 hi = _mm_set1_ps(-std::numeric_limits<float>::infinity());
-
-  void grow(__m128 l, __m128 h) { lo = _mm_min_ps(lo, l), hi = _mm_max_ps(hi, h); }
-  void grow(const Box4& b) { grow(b.lo, b.hi); }
-  Aabb aabb() const {
-    return {{lane(lo, 1), lane(lo, 2), lane(lo, 3)}, {lane(hi, 1), lane(hi, 2), lane(hi, 3)}};
-  }
-  float half_area() const {
-    const __m128 e = _mm_sub_ps(hi, lo);  // lanes 1..3: x, y, z
-    const float x = lane(e, 1), y = lane(e, 2), z = lane(e, 3);
-    return x * y + y * z + z * x;
-  }
-};
 
 struct Bin {
   Box4 box;
@@ -76,14 +39,14 @@ struct BinnedSplitter {
     return ids;
   }
 
-  uint32_t split(uint32_t begin, uint32_t end, bool median) {
+  Split split(uint32_t begin, uint32_t end, bool median) {
     Box4 cbox;
     for (uint32_t i = begin; i < end; ++i) {
       const __m128 c = refs[i].centroid2();
       cbox.grow(c, c);
     }
     if (!median) {
-      if (const uint32_t mid = best_binned_split(begin, end, cbox); mid != begin) return mid;
+      if (const std::optional<Split> s = best_binned_split(begin, end, cbox)) return *s;
     }
     const int axis = cbox.aabb().longest_axis() + 1;
     const uint32_t mid = begin + (end - begin) / 2;
@@ -92,11 +55,12 @@ struct BinnedSplitter {
                        const float ca = lane(a.centroid2(), axis), cb = lane(b.centroid2(), axis);
                        return ca < cb || (ca == cb && a.id() < b.id());
                      });
-    return mid;
+    return {mid, bounds(begin, mid), bounds(mid, end)};
   }
 
-  /* Partitions at the cheapest bin boundary and returns mid, or begin if no axis has extent. */
-  uint32_t best_binned_split(uint32_t begin, uint32_t end, const Box4& cbox) {
+  /* Partitions at the cheapest bin boundary, the children's boxes the unions of their bins'; none
+     if no axis has extent. */
+  std::optional<Split> best_binned_split(uint32_t begin, uint32_t end, const Box4& cbox) {
     alignas(16) float scale[4];
     _mm_store_ps(scale, _mm_div_ps(_mm_set1_ps(float(bins)), _mm_sub_ps(cbox.hi, cbox.lo)));
     bool usable[4] = {false};
@@ -138,13 +102,15 @@ struct BinnedSplitter {
         if (cost < best_cost) best_cost = cost, best_axis = a, best_bin = k;
       }
     }
-    if (best_axis < 0) return begin;
+    if (best_axis < 0) return std::nullopt;
+    Box4 left, right;
+    for (uint32_t k = 0; k < bins; ++k) (k < best_bin ? left : right).grow(bin[best_axis][k].box);
     const auto it = std::partition(refs.begin() + begin, refs.begin() + end, [&](const PrimRef& p) {
       alignas(16) int32_t k[4];
       _mm_store_si128(reinterpret_cast<__m128i*>(k), bin_of(p.centroid2(), lo, s, last));
       return uint32_t(k[best_axis]) < best_bin;
     });
-    return uint32_t(it - refs.begin());
+    return Split{uint32_t(it - refs.begin()), left.aabb(), right.aabb()};
   }
 
   /* Each lane's bin, min(bins - 1, (c - lo) * scale) truncated. */
@@ -158,12 +124,7 @@ struct BinnedSplitter {
 Bvh build_sah_binned(std::span<const Aabb> boxes, const BvhConfig& config) {
   BinnedSplitter splitter{std::vector<PrimRef>(boxes.size()),
                           std::clamp(config.bins, BvhConfig::kMinBins, BvhConfig::kMaxBins)};
-  for (std::size_t i = 0; i < boxes.size(); ++i) {
-    const Aabb& b = boxes[i];
-    const __m128 id = _mm_castsi128_ps(_mm_cvtsi32_si128(int(uint32_t(i) | PrimRef::kTag)));
-    splitter.refs[i] = {_mm_move_ss(_mm_setr_ps(0, b.lo.x, b.lo.y, b.lo.z), id),
-                        _mm_setr_ps(0, b.hi.x, b.hi.y, b.hi.z)};
-  }
+  for (std::size_t i = 0; i < boxes.size(); ++i) splitter.refs[i] = PrimRef(boxes[i], uint32_t(i));
   return build_top_down(uint32_t(boxes.size()), config, splitter);
 }
 

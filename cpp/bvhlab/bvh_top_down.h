@@ -20,12 +20,19 @@ inline Aabb range_box(std::span<const Aabb> boxes, std::span<const uint32_t> ids
   return box;
 }
 
+/* A node's split: order[begin, mid) goes to the left child; the two children's boxes. */
+struct Split {
+  uint32_t mid;
+  Aabb left, right;
+};
+
 /* Top-down construction over the splitter's order of the primitives: `splitter.bounds(begin,
-   end)` is the box of order[begin, end), `splitter.split(begin, end, median)` reorders it so that
-   [begin, mid) is the left child and returns mid, begin < mid < end (with `median` it must split
-   at the object median, which bounds the depth by kBvhMaxDepth), and `splitter.prim_ids()` is
-   the final order. A node of at most max_leaf_size primitives is a leaf. Children are laid out
-   side by side in depth-first order, left subtree first. */
+   end)` is the box of order[begin, end) (asked for the root only), `splitter.split(begin, end,
+   median)` reorders it so that [begin, mid) is the left child and returns the Split, begin < mid
+   < end (with `median` it must split at the object median, which bounds the depth by
+   kBvhMaxDepth), and `splitter.prim_ids()` is the final order. A node of at most max_leaf_size
+   primitives is a leaf. Children are laid out side by side in depth-first order, left subtree
+   first. */
 template <class Splitter>
 Bvh build_top_down(uint32_t n, const BvhConfig& config, Splitter& splitter) {
   Bvh bvh;
@@ -35,21 +42,21 @@ Bvh build_top_down(uint32_t n, const BvhConfig& config, Splitter& splitter) {
   struct Task {
     uint32_t node, begin, end;
     int depth;
+    Aabb box;
   };
-  std::vector<Task> tasks{{0, 0, n, 0}};
+  std::vector<Task> tasks{{0, 0, n, 0, splitter.bounds(0, n)}};
   while (!tasks.empty()) {
     const Task t = tasks.back();
     tasks.pop_back();
     const uint32_t count = t.end - t.begin;
-    const Aabb box = splitter.bounds(t.begin, t.end);
-    bvh.nodes[t.node] = {box, t.begin, count};
+    bvh.nodes[t.node] = {t.box, t.begin, count};
     if (count <= std::max(config.max_leaf_size, 1u)) continue;
-    const uint32_t mid = splitter.split(t.begin, t.end, t.depth >= kMedianDepth);
+    const Split s = splitter.split(t.begin, t.end, t.depth >= kMedianDepth);
     const uint32_t child = uint32_t(bvh.nodes.size());
-    bvh.nodes[t.node] = {box, child, 0};
+    bvh.nodes[t.node] = {t.box, child, 0};
     bvh.nodes.resize(bvh.nodes.size() + 2);
-    tasks.push_back({child + 1, mid, t.end, t.depth + 1});
-    tasks.push_back({child, t.begin, mid, t.depth + 1});
+    tasks.push_back({child + 1, s.mid, t.end, t.depth + 1, s.right});
+    tasks.push_back({child, t.begin, s.mid, t.depth + 1, s.left});
   }
   bvh.prim_ids = splitter.prim_ids();
   return bvh;

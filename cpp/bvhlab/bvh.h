@@ -62,6 +62,9 @@ struct BvhBuilderInfo {
   std::string_view name;
   std::string_view description;
   BvhBuildFn build;
+  /* The builder's working memory a primitive at its peak, beside its input and its Bvh: what a
+     memory estimate made before building must allow for. */
+  uint32_t scratch_bytes_per_prim;
 };
 
 /* sah_binned, sah_sweep, lbvh. */

@@ -87,11 +87,12 @@ std::string json_names(const std::vector<std::string_view>& names) {
 }
 
 /* Peak bytes a sphere while building, by structure: the homework tree's slot and leaf sphere;
-   a BVH's input boxes, nodes (up to two a sphere with leaves of one), ids, leaf spheres and
-   8-wide copy; Embree's scene copy and its own tree, allowed generously. */
+   a BVH's input boxes, builder's scratch, nodes (up to two a sphere with leaves of one), ids,
+   leaf spheres and 8-wide copy; Embree's scene copy and its own tree, allowed generously. */
 uint64_t bytes_per_sphere(const RenderRequest& r) {
   if (r.embree) return 16 + 112;
-  if (r.bvh_builder != nullptr) return 24 + 64 + 4 + 16 + 40;
+  if (r.bvh_builder != nullptr)
+    return 24 + r.bvh_builder->scratch_bytes_per_prim + 64 + 4 + 16 + 40;
   return kCompleteTreeBytesPerSphere;
 }
 

@@ -2,8 +2,9 @@
 // rays (rtcIntersect1) and 16-ray packets (rtcIntersect16 over 4x4 tiles), beside bvhlab's
 // homework build and its recursive and near-child-first traversals, and beside bvhlab's explicit
 // BVHs (their builds, and their traces by 4x4 packets with the fastest kernel this CPU has), on
-// the same scene and rays, in one run. Embree's image is checked first: the reference checksum up to N = 10^4, and above
-// it at least 99.99% of pixels naming the sphere bvhlab's homework tree names.
+// the same scene and rays, in one run. Embree's image is checked first: the reference checksum up
+// to N = 10^4, and above it at least 99.99% of pixels naming the sphere bvhlab's homework tree
+// names.
 
 #include <cstdio>
 #include <cstdlib>

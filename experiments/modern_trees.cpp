@@ -127,10 +127,11 @@ void add_homework(uint64_t n) {
     const Traversal& t = traversal_named(name);
     const SceneView view = p->view();
     add_trace(n, "homework", p,
-              per_ray(name, [fn = t.trace, view](const Ray& r) { return fn(view, r); },
-                      [fn = t.trace_counted, view](const Ray& r, TraversalStats& s) {
-                        return fn(view, r, s);
-                      }),
+              per_ray(
+                  name, [fn = t.trace, view](const Ray& r) { return fn(view, r); },
+                  [fn = t.trace_counted, view](const Ray& r, TraversalStats& s) {
+                    return fn(view, r, s);
+                  }),
               quality);
   }
 }
@@ -144,8 +145,8 @@ void add_builder(uint64_t n, const BvhBuilderInfo& builder, const BvhConfig& con
   v->binary = prepare_bvh(n, builder, config);
   v->wide = collapse_to_wide(v->binary.bvh);
   v->quality = bvh_quality(v->binary.bvh, scene_of(n).spheres);
-  const Counters binary =
-      quality_counters(v->quality, double(v->binary.bvh.nodes.size()), double(v->binary.bvh.bytes()) / double(n));
+  const Counters binary = quality_counters(v->quality, double(v->binary.bvh.nodes.size()),
+                                           double(v->binary.bvh.bytes()) / double(n));
   const Counters wide = quality_counters(v->quality, double(v->wide.nodes.size()),
                                          double(v->wide.bytes()) / double(n));
   add_benchmark(
@@ -168,21 +169,22 @@ void add_builder(uint64_t n, const BvhBuilderInfo& builder, const BvhConfig& con
       })
       ->Unit(benchmark::kMillisecond);
   const BvhView view = v->binary.view();
-  add_trace(
-      n, name, v,
-      per_ray("binary", [fn = &trace_bvh_fast, view](const Ray& r) { return fn(view, r); },
-              [view](const Ray& r, TraversalStats& s) { return trace_bvh_counted(view, r, s); }),
-      binary);
+  add_trace(n, name, v,
+            per_ray(
+                "binary", [fn = &trace_bvh_fast, view](const Ray& r) { return fn(view, r); },
+                [view](const Ray& r, TraversalStats& s) { return trace_bvh_counted(view, r, s); }),
+            binary);
   for (const PacketTraversal* t : packets) add_trace(n, name, v, in_packets(*t, view), binary);
   const WideView wview = v->wide_view();
   Counters wide_cost;
   for (const WideTraversal* t : wides) {
     wide_cost = add_trace(
         n, name, v,
-        per_ray(std::string(t->name), [fn = t->trace, wview](const Ray& r) { return fn(wview, r); },
-                [fn = t->trace_counted, wview](const Ray& r, TraversalStats& s) {
-                  return fn(wview, r, s);
-                }),
+        per_ray(
+            std::string(t->name), [fn = t->trace, wview](const Ray& r) { return fn(wview, r); },
+            [fn = t->trace_counted, wview](const Ray& r, TraversalStats& s) {
+              return fn(wview, r, s);
+            }),
         wide, wide_cost);
   }
 }

@@ -26,9 +26,12 @@ void register_all(ExperimentArgs& args) {
       const int threads = int(t);
       const Prepared p = prepare(n, "homework", {kDefaultCutoff, threads});
       if (std::memcmp(p.tree.nodes.data(), one->tree.nodes.data(), one->tree.bytes()) != 0)
-        usage_error(std::to_string(threads) + " threads build another tree at N=" + std::to_string(n));
-      add_benchmark(bench_name("BM_Build", {{"builder", "homework"}, {"cutoff", "8"},
-                                            {"mode", "warm"}, {"threads", std::to_string(t)},
+        usage_error(std::to_string(threads) +
+                    " threads build another tree at N=" + std::to_string(n));
+      add_benchmark(bench_name("BM_Build", {{"builder", "homework"},
+                                            {"cutoff", "8"},
+                                            {"mode", "warm"},
+                                            {"threads", std::to_string(t)},
                                             {"n", std::to_string(n)}}),
                     [n, &builder, threads](benchmark::State& state) {
                       time_build(state, n, builder, {kDefaultCutoff, threads}, BuildMode::warm);
@@ -39,8 +42,10 @@ void register_all(ExperimentArgs& args) {
         const Traversal& traversal = traversal_named(name);
         require_reference_image(name + " on " + std::to_string(threads) + " threads", n,
                                 trace_frame(one->view(), Camera{}, traversal, threads));
-        add_benchmark(bench_name("BM_Trace", {{"builder", "homework"}, {"traversal", name},
-                                              {"slab", "williams"}, {"threads", std::to_string(t)},
+        add_benchmark(bench_name("BM_Trace", {{"builder", "homework"},
+                                              {"traversal", name},
+                                              {"slab", "williams"},
+                                              {"threads", std::to_string(t)},
                                               {"n", std::to_string(n)}}),
                       [one, &traversal, threads](benchmark::State& state) {
                         time_trace(state, *one, traversal, threads);
@@ -49,11 +54,13 @@ void register_all(ExperimentArgs& args) {
             ->Unit(benchmark::kMillisecond);
       }
       const std::string packet_name(packets.name);
-      require_reference_image("sah_binned/" + packet_name + " on " + std::to_string(threads) +
-                                  " threads",
-                              n, trace_frame_packets(sah->view(), Camera{}, packets, threads));
-      add_benchmark(bench_name("BM_Trace", {{"builder", "sah_binned"}, {"traversal", packet_name},
-                                            {"slab", "williams"}, {"threads", std::to_string(t)},
+      require_reference_image(
+          "sah_binned/" + packet_name + " on " + std::to_string(threads) + " threads", n,
+          trace_frame_packets(sah->view(), Camera{}, packets, threads));
+      add_benchmark(bench_name("BM_Trace", {{"builder", "sah_binned"},
+                                            {"traversal", packet_name},
+                                            {"slab", "williams"},
+                                            {"threads", std::to_string(t)},
                                             {"n", std::to_string(n)}}),
                     [sah, &packets, threads](benchmark::State& state) {
                       const Camera camera;

@@ -26,8 +26,9 @@ const Scene& scene_of(uint64_t n, std::string_view family) {
 
 void fill_slots(const Scene& scene, std::span<Node> slots, int threads) {
   const std::span<const Sphere> spheres = scene.spheres;
-  parallel_for(slots.size(), threads,
-               [&](std::size_t i) { slots[i] = {bounds(spheres[i]), uint32_t(i)}; });
+  parallel_for(slots.size(), threads, [&](std::size_t i) {
+    slots[i] = {bounds(spheres[i]), uint32_t(i)};
+  });
 }
 
 Prepared prepare(uint64_t n, std::string_view builder, const BuildConfig& config,
@@ -65,7 +66,8 @@ const ReferenceImage& reference_image(uint64_t n, std::string_view family) {
   const std::span<const Sphere> spheres = scene_of(n, family).spheres;
   SplitMix64 rng(n);
   for (std::size_t s = 0; s < samples; ++s) {
-    const std::size_t i = std::min(pixels - 1, s * pixels / samples + rng.next() % (pixels / samples));
+    const std::size_t i =
+        std::min(pixels - 1, s * pixels / samples + rng.next() % (pixels / samples));
     const Ray ray = camera.primary_ray(int(i % camera.width), int(i / camera.width));
     const RefHit ref = brute_force_double(spheres, ray);
     const uint32_t got = frame.hits[i].prim;
@@ -85,12 +87,13 @@ void require_reference_image(std::string_view variant, uint64_t n, const Frame& 
   const ReferenceImage& ref = reference_image(n, family);
   const uint64_t sum = checksum(frame.hits), hits = hit_pixels(frame.hits);
   if (sum == ref.checksum && hits == ref.hit_pixels) return;
-  std::fprintf(stderr,
-               "bvhlab bench: %.*s gives another image than the reference at N=%llu, scene %.*s (checksum "
-               "%llu, hit pixels %llu; reference %llu, %llu): not timed\n",
-               int(variant.size()), variant.data(), (unsigned long long)n, int(family.size()),
-               family.data(), (unsigned long long)sum, (unsigned long long)hits,
-               (unsigned long long)ref.checksum, (unsigned long long)ref.hit_pixels);
+  std::fprintf(
+      stderr,
+      "bvhlab bench: %.*s gives another image than the reference at N=%llu, scene %.*s (checksum "
+      "%llu, hit pixels %llu; reference %llu, %llu): not timed\n",
+      int(variant.size()), variant.data(), (unsigned long long)n, int(family.size()), family.data(),
+      (unsigned long long)sum, (unsigned long long)hits, (unsigned long long)ref.checksum,
+      (unsigned long long)ref.hit_pixels);
   std::exit(3);
 }
 
@@ -101,8 +104,8 @@ const BuilderInfo& builder_named(std::string_view name) {
 
 const Traversal& traversal_named(std::string_view name, std::string_view slab) {
   if (const Traversal* t = find_traversal(name, slab)) return *t;
-  usage_error("unknown traversal '" + std::string(name) + "' with box test '" +
-              std::string(slab) + "'");
+  usage_error("unknown traversal '" + std::string(name) + "' with box test '" + std::string(slab) +
+              "'");
 }
 
 const BvhBuilderInfo& bvh_builder_named(std::string_view name) {

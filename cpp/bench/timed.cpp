@@ -50,7 +50,9 @@ void time_build(benchmark::State& state, uint64_t n, const BuilderInfo& builder,
   Buffer<Sphere> leaf_spheres(n);
   for (auto _ : state) {
     switch (mode) {
-      case BuildMode::cold: state.SetIterationTime(build_once<Buffer>(scene, builder, config)); break;
+      case BuildMode::cold:
+        state.SetIterationTime(build_once<Buffer>(scene, builder, config));
+        break;
       case BuildMode::cold4k:
         state.SetIterationTime(build_once<SmallPageBuffer>(scene, builder, config));
         break;

@@ -56,7 +56,7 @@ Buffer<PrimRef> sorted_by(std::span<const Aabb> boxes, int axis, Buffer<uint64_t
 }
 
 struct SweepSplitter {
-  std::array<Buffer<PrimRef>, 3> orders;   // orders[0] is the build's order
+  std::array<Buffer<PrimRef>, 3> orders;    // orders[0] is the build's order
   std::array<Buffer<float>, 3> right_cost;  // A_R n_R per axis for a split before position i
   Buffer<uint8_t> on_left;                  // by primitive
   Buffer<PrimRef> scratch;
@@ -78,8 +78,8 @@ struct SweepSplitter {
     if (median) {
       float longest = -1;
       for (int a = 0; a < 3; ++a) {
-        const float extent = lane(orders[a][end - 1].centroid2(), a + 1) -
-                             lane(orders[a][begin].centroid2(), a + 1);
+        const float extent =
+            lane(orders[a][end - 1].centroid2(), a + 1) - lane(orders[a][begin].centroid2(), a + 1);
         if (extent > longest) longest = extent, best_axis = a;
       }
     } else {
@@ -120,7 +120,8 @@ struct SweepSplitter {
   }
 
   /* Without a branch on the side, which is as unpredictable as a coin: each reference is
-     written to both places and only one cursor moves. o[left] is free to overwrite, as left <= i. */
+     written to both places and only one cursor moves. o[left] is free to overwrite, as left <= i.
+   */
   void stable_partition(Buffer<PrimRef>& o, uint32_t begin, uint32_t end) {
     uint32_t left = begin, right = 0;
     for (uint32_t i = begin; i < end; ++i) {
@@ -139,8 +140,10 @@ struct SweepSplitter {
 
 Bvh build_sah_sweep(std::span<const Aabb> boxes, const BvhConfig& config) {
   const std::size_t n = boxes.size();
-  SweepSplitter splitter{{}, {Buffer<float>(n), Buffer<float>(n), Buffer<float>(n)},
-                         Buffer<uint8_t>(n), Buffer<PrimRef>(n)};
+  SweepSplitter splitter{{},
+                         {Buffer<float>(n), Buffer<float>(n), Buffer<float>(n)},
+                         Buffer<uint8_t>(n),
+                         Buffer<PrimRef>(n)};
   {
     Buffer<uint64_t> a(n), b(n);
     for (int axis = 0; axis < 3; ++axis) splitter.orders[axis] = sorted_by(boxes, axis, a, b);

@@ -61,7 +61,8 @@ struct PacketAvx512 {
       const __mmask16 neg = __mmask16(p.negative[a]);
       const __m512 low = _mm512_set1_ps(box.lo[a]), high = _mm512_set1_ps(box.hi[a]);
       const __m512 o = _mm512_load_ps(p.origin[a]), inv = _mm512_load_ps(p.inv_dir[a]);
-      const __m512 near = _mm512_mul_ps(_mm512_sub_ps(_mm512_mask_blend_ps(neg, low, high), o), inv);
+      const __m512 near =
+          _mm512_mul_ps(_mm512_sub_ps(_mm512_mask_blend_ps(neg, low, high), o), inv);
       const __m512 far = _mm512_mul_ps(_mm512_sub_ps(_mm512_mask_blend_ps(neg, high, low), o), inv);
       lo = max(near, lo);
       hi = min(far, hi);
@@ -90,19 +91,18 @@ struct PacketAvx512 {
       const __m512 fx = _mm512_sub_ps(ox, _mm512_set1_ps(s.center.x));
       const __m512 fy = _mm512_sub_ps(oy, _mm512_set1_ps(s.center.y));
       const __m512 fz = _mm512_sub_ps(oz, _mm512_set1_ps(s.center.z));
-      const __m512 b = _mm512_xor_ps(dot(fx, fy, fz, dx, dy, dz), sign);
+      const __m512 b = bits_xor(dot(fx, fy, fz, dx, dy, dz), sign);
       const __m512 lx = _mm512_add_ps(fx, _mm512_mul_ps(b, dx));
       const __m512 ly = _mm512_add_ps(fy, _mm512_mul_ps(b, dy));
       const __m512 lz = _mm512_add_ps(fz, _mm512_mul_ps(b, dz));
       const __m512 r2 = _mm512_set1_ps(s.radius * s.radius);
       const __m512 disc = _mm512_sub_ps(r2, dot(lx, ly, lz, lx, ly, lz));
-      const __mmask16 touches = _mm512_mask_cmp_ps_mask(__mmask16(mask), disc,
-                                                        _mm512_setzero_ps(), _CMP_NLT_UQ);
+      const __mmask16 touches =
+          _mm512_mask_cmp_ps_mask(__mmask16(mask), disc, _mm512_setzero_ps(), _CMP_NLT_UQ);
       if (touches == 0) continue;
       const __m512 c = _mm512_sub_ps(dot(fx, fy, fz, fx, fy, fz), r2);
       const __m512 root = sqrt(disc);
-      const __m512 q = _mm512_add_ps(b, _mm512_or_ps(_mm512_andnot_ps(sign, root),
-                                                     _mm512_and_ps(sign, b)));
+      const __m512 q = _mm512_add_ps(b, copysign(root, b));
       const __m512 t0 = _mm512_div_ps(c, q), t1 = q;
       const __m512 near = min(t1, t0), far = max(t1, t0);
       const __mmask16 near_ok = in_range(near, tmin, best_t, touches);
@@ -111,10 +111,9 @@ struct PacketAvx512 {
       const __mmask16 hit = near_ok | far_ok;
       if (hit == 0) continue;
       const __m512i prim = _mm512_set1_epi32(int(prim_ids[i]));
-      const __mmask16 better =
-          _mm512_mask_cmp_ps_mask(hit, t, best_t, _CMP_LT_OQ) |
-          (_mm512_mask_cmp_ps_mask(hit, t, best_t, _CMP_EQ_OQ) &
-           _mm512_cmplt_epu32_mask(prim, best_prim));
+      const __mmask16 better = _mm512_mask_cmp_ps_mask(hit, t, best_t, _CMP_LT_OQ) |
+                               (_mm512_mask_cmp_ps_mask(hit, t, best_t, _CMP_EQ_OQ) &
+                                _mm512_cmplt_epu32_mask(prim, best_prim));
       best_t = _mm512_mask_blend_ps(better, best_t, t);
       best_prim = _mm512_mask_blend_epi32(better, best_prim, prim);
       best_leaf = _mm512_mask_blend_epi32(better, best_leaf, _mm512_set1_epi32(int(i)));
@@ -136,6 +135,16 @@ struct PacketAvx512 {
     return _mm512_mask_min_ps(a, kAll, a, b);
   }
   BVHLAB_PACKET_AVX512 static __m512 sqrt(__m512 a) { return _mm512_mask_sqrt_ps(a, kAll, a); }
+  /* Float bit operations through the integer ones of AVX-512F (the float forms need DQ). */
+  BVHLAB_PACKET_AVX512 static __m512 bits_xor(__m512 a, __m512 b) {
+    return _mm512_castsi512_ps(_mm512_xor_si512(_mm512_castps_si512(a), _mm512_castps_si512(b)));
+  }
+  /* std::copysign: the magnitude of m with the sign bit of s. */
+  BVHLAB_PACKET_AVX512 static __m512 copysign(__m512 m, __m512 s) {
+    const __m512i sign = _mm512_set1_epi32(int(0x80000000u));
+    return _mm512_castsi512_ps(_mm512_ternarylogic_epi32(
+        sign, _mm512_castps_si512(s), _mm512_castps_si512(m), 0xCA));  // A ? B : C
+  }
   /* vec3.h's dot: (ax*bx + ay*by) + az*bz. */
   BVHLAB_PACKET_AVX512 static __m512 dot(__m512 ax, __m512 ay, __m512 az, __m512 bx, __m512 by,
                                          __m512 bz) {

@@ -50,8 +50,9 @@ struct Box4 {
   }
   /* As Aabb::half_area, in the same order, (x*y + y*z) + z*x, without leaving the registers. */
   float half_area() const {
-    const __m128 e = _mm_sub_ps(hi, lo);                                // (_, x, y, z)
-    const __m128 p = _mm_mul_ps(e, _mm_shuffle_ps(e, e, _MM_SHUFFLE(1, 3, 2, 0)));  // (_, xy, yz, zx)
+    const __m128 e = _mm_sub_ps(hi, lo);  // (_, x, y, z)
+    const __m128 p =
+        _mm_mul_ps(e, _mm_shuffle_ps(e, e, _MM_SHUFFLE(1, 3, 2, 0)));  // (_, xy, yz, zx)
     const __m128 xy = _mm_shuffle_ps(p, p, 1), yz = _mm_shuffle_ps(p, p, 2),
                  zx = _mm_shuffle_ps(p, p, 3);
     return _mm_cvtss_f32(_mm_add_ss(_mm_add_ss(xy, yz), zx));

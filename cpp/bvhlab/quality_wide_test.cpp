@@ -13,7 +13,8 @@ WideBvh wide_tree(uint32_t n, uint32_t max_leaf) {
   return collapse_to_wide(build_sah_binned(boxes, BvhConfig{max_leaf, 16}));
 }
 
-// A root with a single leaf child: the root's visit plus the leaf's blocks, both of the root's area.
+// A root with a single leaf child: the root's visit plus the leaf's blocks, both of the root's
+// area.
 TEST(EmbreeScaleSah, OneLeafCostsTheRootAndItsBlocks) {
   EXPECT_DOUBLE_EQ(embree_scale_sah(wide_tree(1, 4)), 2.0);
   EXPECT_DOUBLE_EQ(embree_scale_sah(wide_tree(8, 16)), 2.0);  // eight spheres: one block

@@ -23,7 +23,7 @@ struct RayInv {
   Vec3 origin{};
   Vec3 dir{};
   Vec3 inv_dir{};
-  int sign[3] = {};  /* 1 where the direction is negative: the far plane is then the lower one */
+  int sign[3] = {}; /* 1 where the direction is negative: the far plane is then the lower one */
 
   RayInv() = default;
   explicit RayInv(const Ray& ray) : origin(ray.origin) {

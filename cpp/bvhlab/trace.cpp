@@ -1,6 +1,5 @@
 #include "trace.h"
 
-#include "parallel.h"
 #include "trace_rays.h"
 
 #include <algorithm>
@@ -9,20 +8,17 @@ namespace bvhlab {
 
 Frame trace_frame(const SceneView& scene, const Camera& camera, const Traversal& traversal,
                   int threads) {
-  Frame frame{camera.width, camera.height,
-              std::vector<Hit>(std::size_t(camera.width) * camera.height)};
-  parallel_for_each(std::size_t(camera.height), threads, [&](std::size_t y) {
-    Hit* row = frame.hits.data() + y * camera.width;
-    for (int x = 0; x < camera.width; ++x) row[x] = traversal.trace(scene, camera.primary_ray(x, int(y)));
-  });
-  return frame;
+  return trace_frame_with(
+      camera, [&](const Ray& ray) { return traversal.trace(scene, ray); }, threads);
 }
 
-Frame trace_frame_counted(const SceneView& scene, const Camera& camera,
-                          const Traversal& traversal, FrameCost& cost, int threads) {
+Frame trace_frame_counted(const SceneView& scene, const Camera& camera, const Traversal& traversal,
+                          FrameCost& cost, int threads) {
   return trace_frame_counted_with(
       camera, cost,
-      [&](const Ray& ray, TraversalStats& stats) { return traversal.trace_counted(scene, ray, stats); },
+      [&](const Ray& ray, TraversalStats& stats) {
+        return traversal.trace_counted(scene, ray, stats);
+      },
       threads);
 }
 
@@ -33,7 +29,8 @@ uint64_t checksum(std::span<const Hit> hits) {
 }
 
 uint64_t hit_pixels(std::span<const Hit> hits) {
-  return uint64_t(std::count_if(hits.begin(), hits.end(), [](const Hit& h) { return h.prim != kNoHit; }));
+  return uint64_t(
+      std::count_if(hits.begin(), hits.end(), [](const Hit& h) { return h.prim != kNoHit; }));
 }
 
 }  // namespace bvhlab

@@ -20,8 +20,18 @@ struct Frame {
 
 /* Per-pixel work, from the counted traversal (for heatmaps and per-ray averages). */
 struct FrameCost {
-  std::vector<uint32_t> box_tests;  /* per pixel */
+  std::vector<uint32_t> box_tests; /* per pixel */
   TraversalStats total;
+
+  /* From each pixel's counters. */
+  static FrameCost of(std::span<const TraversalStats> per_pixel) {
+    FrameCost cost{std::vector<uint32_t>(per_pixel.size()), {}};
+    for (std::size_t i = 0; i < per_pixel.size(); ++i) {
+      cost.box_tests[i] = uint32_t(per_pixel[i].box_tests);
+      cost.total += per_pixel[i];
+    }
+    return cost;
+  }
 };
 
 /* Traces every pixel with `threads` threads (rows handed out in turn); the same frame whatever
@@ -29,8 +39,8 @@ struct FrameCost {
 Frame trace_frame(const SceneView& scene, const Camera& camera, const Traversal& traversal,
                   int threads = 1);
 /* The same frame through the counting instantiation, with its cost per pixel. */
-Frame trace_frame_counted(const SceneView& scene, const Camera& camera,
-                          const Traversal& traversal, FrameCost& cost, int threads = 1);
+Frame trace_frame_counted(const SceneView& scene, const Camera& camera, const Traversal& traversal,
+                          FrameCost& cost, int threads = 1);
 
 /* The image's fingerprint: sum over pixels of (primitive + 1), 0 for a miss. */
 uint64_t checksum(std::span<const Hit> hits);

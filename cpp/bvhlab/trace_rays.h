@@ -25,8 +25,8 @@ Frame trace_frame_with(const Camera& camera, TraceRay&& trace_ray, int threads =
 /* The same through a counting per-ray function, trace_counted(ray, stats), with each pixel's
    cost gathered into `cost`. */
 template <class TraceCounted>
-Frame trace_frame_counted_with(const Camera& camera, FrameCost& cost,
-                               TraceCounted&& trace_counted, int threads = 1) {
+Frame trace_frame_counted_with(const Camera& camera, FrameCost& cost, TraceCounted&& trace_counted,
+                               int threads = 1) {
   const std::size_t pixels = std::size_t(camera.width) * camera.height;
   std::vector<TraversalStats> per_pixel(pixels);
   Frame frame{camera.width, camera.height, std::vector<Hit>(pixels)};
@@ -36,12 +36,7 @@ Frame trace_frame_counted_with(const Camera& camera, FrameCost& cost,
       frame.hits[i] = trace_counted(camera.primary_ray(x, int(y)), per_pixel[i]);
     }
   });
-  cost.box_tests.resize(pixels);
-  cost.total = {};
-  for (std::size_t i = 0; i < pixels; ++i) {
-    cost.box_tests[i] = uint32_t(per_pixel[i].box_tests);
-    cost.total += per_pixel[i];
-  }
+  cost = FrameCost::of(per_pixel);
   return frame;
 }
 

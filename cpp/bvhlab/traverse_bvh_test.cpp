@@ -183,7 +183,8 @@ TEST(PacketFrames, TilesGiveTheSingleRayFrame) {
   camera.width = 98;
   camera.height = 61;
   const Trees t = std::move(all_trees(scene.spheres).front());
-  const Frame single = trace_frame_with(camera, [&](const Ray& r) { return trace_bvh_fast(t.view(), r); });
+  const Frame single =
+      trace_frame_with(camera, [&](const Ray& r) { return trace_bvh_fast(t.view(), r); });
   for (const PacketTraversal& k : packet_traversals()) {
     if (!k.supported()) continue;
     for (int threads : {1, 2, 3}) {

@@ -72,14 +72,14 @@ void scalar_fast(const BvhView& b, const RayPacket& p, PacketHits& h) {
 void scalar_counted(const BvhView& b, const RayPacket& p, PacketHits& h, PacketStats& s) {
   trace_packet<PacketScalar>(b, p, h, s);
 }
-BVHLAB_PACKET_AVX512 __attribute__((flatten)) void avx512_fast(const BvhView& b,
-                                                               const RayPacket& p, PacketHits& h) {
+BVHLAB_PACKET_AVX512 __attribute__((flatten)) void avx512_fast(const BvhView& b, const RayPacket& p,
+                                                               PacketHits& h) {
   NoStats none{};
   trace_packet<PacketAvx512>(b, p, h, none);
 }
 BVHLAB_PACKET_AVX512 __attribute__((flatten)) void avx512_counted(const BvhView& b,
-                                                                  const RayPacket& p,
-                                                                  PacketHits& h, PacketStats& s) {
+                                                                  const RayPacket& p, PacketHits& h,
+                                                                  PacketStats& s) {
   trace_packet<PacketAvx512>(b, p, h, s);
 }
 
@@ -163,12 +163,7 @@ Frame trace_frame_packets_counted(const BvhView& bvh, const Camera& camera,
       per_pixel[i] = stats.lane[l];
     });
   });
-  cost.box_tests.resize(pixels);
-  cost.total = {};
-  for (std::size_t i = 0; i < pixels; ++i) {
-    cost.box_tests[i] = uint32_t(per_pixel[i].box_tests);
-    cost.total += per_pixel[i];
-  }
+  cost = FrameCost::of(per_pixel);
   return frame;
 }
 

@@ -58,7 +58,8 @@ inline Hit trace_wide(const WideView& w, const Ray& ray, Stats& stats) {
         continue;
       }
       ++stats.nodes_visited;
-      test_bvh_leaf(w.prim_ids, w.leaf_spheres, node.ref[lanes[0]], node.count[lanes[0]], ray, best, stats);
+      test_bvh_leaf(w.prim_ids, w.leaf_spheres, node.ref[lanes[0]], node.count[lanes[0]], ray, best,
+                    stats);
     }
     for (;;) {
       if (size == 0) return best;

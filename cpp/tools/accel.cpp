@@ -72,8 +72,8 @@ class BvhAccel final : public Accel {
                                                   : find_packet_traversal(r.traversal);
     if (r.traversal != "binary" && packet_traversal_ == nullptr) {
       wide_ = collapse_to_wide(bvh_);
-      wide_traversal_ = r.traversal == "wide8" ? &fastest_wide_traversal()
-                                               : find_wide_traversal(r.traversal);
+      wide_traversal_ =
+          r.traversal == "wide8" ? &fastest_wide_traversal() : find_wide_traversal(r.traversal);
       bvh_ = {};
     }
     const std::span<const uint32_t> prims = wide_traversal_ ? wide_.prim_ids : bvh_.prim_ids;
@@ -84,10 +84,10 @@ class BvhAccel final : public Accel {
   Frame trace(const Camera& c, int threads) const override {
     if (packet_traversal_) return trace_frame_packets(binary(), c, *packet_traversal_, threads);
     if (wide_traversal_)
-      return trace_frame_with(c, [&](const Ray& ray) { return wide_traversal_->trace(wide(), ray); },
-                              threads);
-    return trace_frame_with(c, [&](const Ray& ray) { return trace_bvh_fast(binary(), ray); },
-                            threads);
+      return trace_frame_with(
+          c, [&](const Ray& ray) { return wide_traversal_->trace(wide(), ray); }, threads);
+    return trace_frame_with(
+        c, [&](const Ray& ray) { return trace_bvh_fast(binary(), ray); }, threads);
   }
   bool trace_counted(const Camera& c, int threads, Frame& f, FrameCost& cost) const override {
     if (packet_traversal_)
@@ -95,7 +95,9 @@ class BvhAccel final : public Accel {
     else if (wide_traversal_)
       f = trace_frame_counted_with(
           c, cost,
-          [&](const Ray& ray, TraversalStats& s) { return wide_traversal_->trace_counted(wide(), ray, s); },
+          [&](const Ray& ray, TraversalStats& s) {
+            return wide_traversal_->trace_counted(wide(), ray, s);
+          },
           threads);
     else
       f = trace_frame_counted_with(
@@ -106,7 +108,9 @@ class BvhAccel final : public Accel {
   }
   std::span<const Sphere> leaf_spheres() const override { return leaf_spheres_; }
   std::size_t bytes() const override { return wide_traversal_ ? wide_.bytes() : bvh_.bytes(); }
-  uint64_t nodes() const override { return wide_traversal_ ? wide_.nodes.size() : bvh_.nodes.size(); }
+  uint64_t nodes() const override {
+    return wide_traversal_ ? wide_.nodes.size() : bvh_.nodes.size();
+  }
   int depth() const override { return -1; }
 
  private:
@@ -129,8 +133,8 @@ class EmbreeAccel final : public Accel {
         packets_(r.traversal == "rtcIntersect16") {}
   Frame trace(const Camera& c, int threads) const override {
     Frame f = packets_ ? embree_.trace_frame_packets(c)
-                       : trace_frame_with(c, [&](const Ray& ray) { return embree_.trace(ray); },
-                                          threads);
+                       : trace_frame_with(
+                             c, [&](const Ray& ray) { return embree_.trace(ray); }, threads);
     for (Hit& h : f.hits) h.leaf = h.prim;
     return f;
   }

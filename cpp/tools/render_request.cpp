@@ -105,7 +105,8 @@ Options render_options() {
   o.value("seed", std::to_string(kDefaultSeed), "scene seed (splitmix64)");
   o.value("width", "512", "image width in pixels");
   o.value("height", "512", "image height in pixels");
-  o.value("builder", std::string(builders().front().name), "tree builder: " + join(builder_names()));
+  o.value("builder", std::string(builders().front().name),
+          "tree builder: " + join(builder_names()));
   o.value("leaf-size", std::to_string(BvhConfig{}.max_leaf_size),
           "most spheres a leaf of an explicit BVH holds, 1 to " +
               std::to_string(BvhConfig::kMaxLeafSize));
@@ -115,10 +116,11 @@ Options render_options() {
   o.value("cutoff", std::to_string(tuned ? tuned->cutoff : kDefaultCutoff),
           "insertion-sort breakpoint, 1 to 1024" +
               (tuned ? " (tuned: " + tuned->source.string() + ")" : std::string()));
-  o.value("traversal", "", "traversal: " + join(traversal_names()) + " for the homework's tree (default " +
-                               std::string(kDefaultTraversal) + "); " + join(bvh_traversal_names()) +
-                               " for an explicit BVH (default packet16); " + join(kEmbreeTraversals) +
-                               " with --embree");
+  o.value("traversal", "",
+          "traversal: " + join(traversal_names()) + " for the homework's tree (default " +
+              std::string(kDefaultTraversal) + "); " + join(bvh_traversal_names()) +
+              " for an explicit BVH (default packet16); " + join(kEmbreeTraversals) +
+              " with --embree");
   o.value("slab", std::string(kDefaultSlab), "box test: " + join(slab_names()));
   o.value("threads", "1", "threads for the build and the trace (the same image for any count)");
   o.value("out", "", "shaded render to write (.png)");
@@ -178,8 +180,8 @@ RenderRequest render_request(const Options& opt) {
   check_writable("out", r.out);
   check_writable("heatmap", r.heatmap);
   check_writable("hierarchy", r.hierarchy);
-  const uint64_t needed =
-      estimate_render_bytes(r.spheres, bytes_per_sphere(r), r.camera.width, r.camera.height, r.counts);
+  const uint64_t needed = estimate_render_bytes(r.spheres, bytes_per_sphere(r), r.camera.width,
+                                                r.camera.height, r.counts);
   const auto available = available_memory_bytes();
   if (available && needed > *available)
     throw UsageError("--spheres " + std::to_string(r.spheres) + " needs about " +
@@ -189,8 +191,9 @@ RenderRequest render_request(const Options& opt) {
 }
 
 std::string list_json() {
-  return "{\"scenes\": " + json_names(scene_names()) + ", \"builders\": " +
-         json_names(builder_names()) + ", \"traversals\": " + json_names(traversal_names()) +
+  return "{\"scenes\": " + json_names(scene_names()) +
+         ", \"builders\": " + json_names(builder_names()) +
+         ", \"traversals\": " + json_names(traversal_names()) +
          ", \"bvh_traversals\": " + json_names(bvh_traversal_names()) +
          ", \"embree_traversals\": " + json_names(kEmbreeTraversals) +
          ", \"slabs\": " + json_names(slab_names()) + "}";

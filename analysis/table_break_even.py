@@ -134,16 +134,20 @@ def verdict(t: pd.DataFrame) -> str:
 
 
 def from_modern_trees(df: pd.DataFrame) -> pd.DataFrame:
-    """modern_trees in this table's shape, as the uniform family: a builder with a collapse is
-    traced by its wide traversals on the build + collapse (summed repetition by repetition)."""
+    """modern_trees in this table's shape, as the uniform family. A builder with a collapse is
+    two trees: "X", its build alone with the traversals of the binary tree (one ray or packets
+    at a time), and "X + collapse", the build + collapse (summed repetition by repetition) with
+    the 8-wide traversals."""
     parts = []
     for (builder, n), b in df[df["family"] == "BM_Build"].groupby(["builder", "n"]):
         at = (df["builder"] == builder) & (df["n"] == n)
         c = df[at & (df["family"] == "BM_Collapse")].sort_values("repetition")
         t = df[at & (df["family"] == "BM_Trace")]
+        wide = t["traversal"].astype(str).str.startswith("wide")
         if len(c) == len(b):
-            b = b.sort_values("repetition").copy()
-            b["seconds"] = b["seconds"].to_numpy() + c["seconds"].to_numpy()
-            t = t[t["traversal"].astype(str).str.startswith("wide")]
-        parts += [b, t]
+            bc = b.sort_values("repetition").copy()
+            bc["seconds"] = bc["seconds"].to_numpy() + c["seconds"].to_numpy()
+            label = f"{builder} + collapse"
+            parts += [bc.assign(builder=label), t[wide].assign(builder=label)]
+        parts += [b, t[~wide]]
     return pd.concat(parts, ignore_index=True).assign(scene="uniform")

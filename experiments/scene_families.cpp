@@ -1,38 +1,20 @@
 // The homework's last paragraph: "for more 'realistic' ray-tracing problems, a good structure
 // (that is, better than the one I used) could certainly pay off many times over." On each scene
 // family (uniform, and the clustered, mixed-radii and ground scenes where median splits are
-// known to struggle), the homework tree against SAH and LBVH trees collapsed to 8-wide nodes:
-// the cold build of everything a trace needs, and the trace of one image. The analysis turns
-// the two into break-even: how many images (samples per pixel) pay for the better build.
+// known to struggle), the homework tree against SAH and LBVH trees traced by 4x4 ray packets
+// (bvhlab's fastest): the cold build of everything a trace needs, and the trace of one image.
+// The analysis turns the two into break-even: how many images (samples per pixel) pay for the
+// better build.
 
 #include <memory>
 
 #include "bench/harness.h"
 #include "bench/timed.h"
 #include "bvhlab/bvh.h"
-#include "bvhlab/trace_rays.h"
-#include "bvhlab/traverse_bvh.h"
-#include "bvhlab/traverse_wide.h"
+#include "bvhlab/traverse_packet.h"
 
 namespace bvhlab::bench {
 namespace {
-
-/* Everything an 8-wide trace needs, from the scene's spheres. */
-struct WideScene {
-  WideBvh wide;
-  std::vector<Sphere> leaf_spheres;
-
-  WideView view() const { return {wide.nodes, wide.prim_ids, leaf_spheres}; }
-};
-
-WideScene build_wide(const Scene& scene, const BvhBuilderInfo& builder) {
-  std::vector<Aabb> boxes(scene.spheres.size());
-  for (std::size_t i = 0; i < boxes.size(); ++i) boxes[i] = bounds(scene.spheres[i]);
-  const Bvh bvh = builder.build(boxes, BvhConfig{});
-  WideScene w{collapse_to_wide(bvh), {}};
-  w.leaf_spheres = bvh_leaf_spheres(w.wide.prim_ids, scene.spheres);
-  return w;
-}
 
 std::string fields_name(std::string_view base, const std::string& builder,
                         const std::string& traversal, const std::string& family, uint64_t n) {
@@ -58,28 +40,27 @@ void add_homework(uint64_t n, const std::string& family) {
       ->Unit(benchmark::kMillisecond);
 }
 
-void add_wide(uint64_t n, const std::string& family, const BvhBuilderInfo& builder) {
+void add_bvh(uint64_t n, const std::string& family, const BvhBuilderInfo& builder) {
   const std::string name(builder.name);
-  const WideTraversal& wide = fastest_wide_traversal();
-  auto w = std::make_shared<WideScene>(build_wide(scene_of(n, family), builder));
-  const auto trace = [w, fn = wide.trace](const Ray& r) { return fn(w->view(), r); };
-  require_reference_image(name + "/" + std::string(wide.name), n,
-                          trace_frame_with(Camera{}, trace), family);
+  const PacketTraversal& packets = fastest_packet_traversal();
+  auto p = std::make_shared<PreparedBvh>(prepare_bvh(n, builder, {}, family));
+  require_reference_image(name + "/" + std::string(packets.name), n,
+                          trace_frame_packets(p->view(), Camera{}, packets), family);
   add_benchmark(fields_name("BM_Build", name, "", family, n),
                 [n, family, &builder](benchmark::State& state) {
-                  const Scene& scene = scene_of(n, family);
                   for (auto _ : state) {
-                    WideScene built;
-                    state.SetIterationTime(seconds_of([&] { built = build_wide(scene, builder); }));
-                    benchmark::DoNotOptimize(built.wide.nodes.data());
+                    PreparedBvh built;
+                    state.SetIterationTime(
+                        seconds_of([&] { built = prepare_bvh(n, builder, {}, family); }));
+                    benchmark::DoNotOptimize(built.bvh.nodes.data());
                   }
                 })
       ->UseManualTime()
       ->Unit(benchmark::kMillisecond);
-  add_benchmark(fields_name("BM_Trace", name, "wide8", family, n),
-                [trace](benchmark::State& state) {
+  add_benchmark(fields_name("BM_Trace", name, std::string(packets.name), family, n),
+                [p, &packets](benchmark::State& state) {
                   for (auto _ : state) {
-                    Frame frame = trace_frame_with(Camera{}, trace);
+                    Frame frame = trace_frame_packets(p->view(), Camera{}, packets);
                     benchmark::DoNotOptimize(frame.hits.data());
                     benchmark::ClobberMemory();
                   }
@@ -102,7 +83,7 @@ void register_all(ExperimentArgs& args) {
     for (const std::string& family : families) {
       progress("N = " + std::to_string(n) + ", " + family + ": every tree's image");
       add_homework(n, family);
-      for (const BvhBuilderInfo* b : builders) add_wide(n, family, *b);
+      for (const BvhBuilderInfo* b : builders) add_bvh(n, family, *b);
     }
   }
 }

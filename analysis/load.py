@@ -43,7 +43,8 @@ REQUIRED: dict[str, list[tuple[str, dict]]] = {
 NESTED = {"embree", "modern_trees", "scene_families", "threads"}
 # Configurations an experiment measures only up to some N (its file says which): they are left
 # out of the grid check, though REQUIRED still wants them present.
-SHORTER: dict[str, tuple[str, object]] = {"partition_vs_sort": ("builder", "sort")}
+SHORTER: dict[str, tuple[str, object]] = {"partition_vs_sort": ("builder", "sort"),
+                                          "homework_table": ("mode", "cold4k")}
 # Families of one file that must cover the same values of these fields.
 MATCHED: dict[str, tuple[str, str, tuple[str, ...]]] = {
     "homework_table": ("BM_Build", "BM_Trace", ("n",)),

@@ -12,6 +12,9 @@ void register_all(ExperimentArgs& args) {
   const auto sizes = args.integers("spheres", {1, 10, 100, 1000, 10000, 100000, 500000, 1000000,
                                                10000000}, 1, Node::kMaxPrims - 1);
   const auto modes = args.words("modes", {"cold", "cold4k", "warm"});
+  // 4 KiB pages only up to this N: they show the cost of page faults at every size below, and
+  // a cold4k build at 10^7 takes seconds each.
+  const uint64_t small_pages_max = args.integers("cold4k_max_spheres", {UINT64_MAX}).front();
   args.reject_unused();
   const BuilderInfo& builder = builder_named("homework");
   const Traversal& traversal = traversal_named("recursive");
@@ -23,6 +26,7 @@ void register_all(ExperimentArgs& args) {
     const TreeCounters counters = tree_counters(*prepared, traversal);
     for (const std::string& mode : modes) {
       const BuildMode m = build_mode_named(mode);
+      if (m == BuildMode::cold4k && n > small_pages_max) continue;
       add_benchmark(
           bench_name("BM_Build", {{"builder", "homework"}, {"cutoff", "8"}, {"mode", mode},
                                   {"n", std::to_string(n)}}),

@@ -125,10 +125,9 @@ class BvhTraversal : public testing::TestWithParam<uint32_t> {};
 INSTANTIATE_TEST_SUITE_P(SceneSizes, BvhTraversal,
                          testing::Values(1, 2, 3, 7, 8, 9, 1000, 1023, 1025, 4096));
 
-// Exact on every pixel: no allowance for ill-conditioning, as the homework tree's test.
-TEST_P(BvhTraversal, EveryPixelMatchesBruteForce) {
-  const Scene scene = make_uniform_scene(GetParam());
-  const std::span<const Sphere> spheres = scene.spheres;
+/* Every builder's trees by every traversal, exact on every pixel of the small camera: no
+   allowance for ill-conditioning, as the homework tree's test. */
+void expect_every_pixel_matches(std::span<const Sphere> spheres) {
   const Camera camera = test::small_camera();
   const std::vector<Ray> rays = test::camera_rays(camera);
   const std::vector<test::Reference> refs = test::references(spheres, rays);
@@ -138,6 +137,10 @@ TEST_P(BvhTraversal, EveryPixelMatchesBruteForce) {
       EXPECT_EQ(mismatches(spheres, rays, trace(rays), refs, false, what, ill), 0) << what;
     });
   }
+}
+
+TEST_P(BvhTraversal, EveryPixelMatchesBruteForce) {
+  expect_every_pixel_matches(make_uniform_scene(GetParam()).spheres);
 }
 
 TEST_P(BvhTraversal, StressRaysMatchBruteForce) {
@@ -162,17 +165,7 @@ INSTANTIATE_TEST_SUITE_P(Families, BvhTraversalFamily,
 
 /* Every builder and every binary, 8-wide and packet traversal on every scene family. */
 TEST_P(BvhTraversalFamily, EveryPixelMatchesBruteForce) {
-  const Scene scene = make_scene(*find_scene_family(GetParam()), 1025);
-  const std::span<const Sphere> spheres = scene.spheres;
-  const Camera camera = test::small_camera();
-  const std::vector<Ray> rays = test::camera_rays(camera);
-  const std::vector<test::Reference> refs = test::references(spheres, rays);
-  int ill = 0;
-  for (const Trees& t : all_trees(spheres)) {
-    for_each_traversal(t, [&](const std::string& what, auto trace) {
-      EXPECT_EQ(mismatches(spheres, rays, trace(rays), refs, false, what, ill), 0) << what;
-    });
-  }
+  expect_every_pixel_matches(make_scene(*find_scene_family(GetParam()), 1025).spheres);
 }
 
 /* Tiles of 4x4 pixels, with partial tiles at the edges (98 = 24 * 4 + 2), give the single-ray

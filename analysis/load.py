@@ -43,8 +43,11 @@ REQUIRED: dict[str, list[tuple[str, dict]]] = {
 NESTED = {"embree", "modern_trees", "scene_families", "threads"}
 # Configurations an experiment measures only up to some N (its file says which): they are left
 # out of the grid check, though REQUIRED still wants them present.
-SHORTER: dict[str, tuple[str, object]] = {"partition_vs_sort": ("builder", "sort"),
-                                          "homework_table": ("mode", "cold4k")}
+SHORTER: dict[str, tuple[str, tuple[object, ...]]] = {
+    "partition_vs_sort": ("builder", ("sort", "presort")),
+    "homework_table": ("mode", ("cold4k",)),
+    "embree": ("builder", ("sah_sweep",)),
+}
 # Families of one file that must cover the same values of these fields.
 MATCHED: dict[str, tuple[str, str, tuple[str, ...]]] = {
     "homework_table": ("BM_Build", "BM_Trace", ("n",)),
@@ -261,8 +264,8 @@ def load_file(path: Path, experiment: str | None = None, profile: str | None = N
     _check_repetitions(path, df)
     grid = df
     if name in SHORTER and SHORTER[name][0] in df:
-        key, value = SHORTER[name]
-        grid = df[df[key] != value]
+        key, values = SHORTER[name]
+        grid = df[~df[key].isin(values)]
     _check_grid(path, grid, nested=name in NESTED)
     _check_expected(path, df, name)
     df.insert(0, "experiment", name)

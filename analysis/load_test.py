@@ -116,6 +116,30 @@ def test_missing_grid_point_is_named(tmp_path):
     assert "BM_Build/builder:nth_element/cutoff:8/mode:warm/n:10000 missing" in _one_line(e.value, p)
 
 
+@pytest.mark.parametrize("experiment, shorter, other", [
+    ("partition_vs_sort", "builder:presort", "builder:nth_element"),
+    ("homework_table", "mode:cold4k", "mode:warm"),
+    ("embree", "builder:sah_sweep", "builder:sah_binned"),
+])
+def test_configurations_measured_only_up_to_some_n(tmp_path, experiment, shorter, other):
+    """The full profile leaves some configurations out at the largest N (their files say so):
+    those may be absent there, any other configuration may not."""
+    data = json.loads((QUICK / f"{experiment}.json").read_text())
+    largest = max(int(b["run_name"].split("/n:")[1].split("/")[0]) for b in data["benchmarks"])
+    at_largest = f"n:{largest}"
+
+    def without(word: str) -> str:
+        kept = [b for b in data["benchmarks"]
+                if not (word in b["run_name"] and at_largest in b["run_name"])]
+        return json.dumps({**data, "benchmarks": kept})
+
+    (tmp_path / "a").mkdir()
+    (tmp_path / "b").mkdir()
+    load.load_file(_write(tmp_path / "a" / f"{experiment}.json", without(shorter)))
+    with pytest.raises(LoadError):
+        load.load_file(_write(tmp_path / "b" / f"{experiment}.json", without(other)))
+
+
 def test_missing_repetition_is_named(tmp_path):
     data = json.loads((TINY / "partition_vs_sort.json").read_text())
     data["benchmarks"] = data["benchmarks"][1:]

@@ -22,12 +22,15 @@ void register_all(ExperimentArgs& args) {
   const auto names = args.words("builders", {"homework", "nth_element", "sort", "presort"});
   // Sorting every subarray is O(N log^2 N): at 10^7, 9 repetitions would take two minutes.
   const uint64_t sort_max = args.integers("sort_max_spheres", {UINT64_MAX}).front();
+  // One sort per axis up front takes seconds a build at 10^7 (its sorts are the cost): 9
+  // repetitions would be a tenth of the full profile's twelve minutes.
+  const uint64_t presort_max = args.integers("presort_max_spheres", {UINT64_MAX}).front();
   args.reject_unused();
   for (const uint64_t n : sizes) {
     progress("N = " + std::to_string(n) + ": building every variant and comparing trees");
     const Prepared reference = prepare(n, "homework");
     for (const std::string& name : names) {
-      if (name == "sort" && n > sort_max) continue;
+      if ((name == "sort" && n > sort_max) || (name == "presort" && n > presort_max)) continue;
       const BuilderInfo& builder = builder_named(name);
       const Prepared p = prepare(n, name);
       if (!same_tree(p.tree, reference.tree))

@@ -65,6 +65,10 @@ $(RESULTS)/process_times.json: experiments/process_times.json experiments/proces
 $(BIN)/bench_%: FORCE | build
 	@:
 
+# Made through a pattern rule, the binaries would count as intermediate and be deleted after a
+# run that built them (a fresh clone's), so the next run would relink them and measure again.
+.PRECIOUS: $(BIN)/bench_%
+
 $(RENDER): FORCE | build
 	@:
 

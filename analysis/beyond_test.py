@@ -125,3 +125,12 @@ def test_nested_grid_names_the_missing_benchmark(tmp_path):
     p.write_text(json.dumps(data))
     with pytest.raises(LoadError, match=f"{gone} missing"):
         load.load_file(p)
+
+
+def test_embree_table_without_builds_at_the_largest_n():
+    """The full profile times builds only up to 10^6 and traces up to 10^7."""
+    e = _frame("embree")
+    n = e["n"].max()
+    t = table_embree.table(e[~((e["family"] == "BM_Build") & (e["n"] == n))])
+    assert t[(t["n"] == n) & (t["what"] == "build")].empty
+    assert not t[(t["n"] == n) & (t["what"] == "trace")].empty

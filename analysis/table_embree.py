@@ -51,6 +51,8 @@ def _sah(g: pd.DataFrame) -> float:
 
 def _build_rows(embree: pd.DataFrame, modern: pd.DataFrame | None, n: int) -> list[dict]:
     base_rows = _sel(embree, "BM_Build", builder=BASE_BUILD, n=n)
+    if base_rows.empty:  # builds are timed only up to some N
+        return []
     base = base_rows["seconds"]
     rows = [_row("build", n, BASE_BUILD, NAME, base, base, BASE_BUILD, sah=_sah(base_rows))]
     for builder in sorted(set(_sel(embree, "BM_Build", n=n)["builder"]) - {BASE_BUILD}):

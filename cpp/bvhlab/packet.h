@@ -1,7 +1,7 @@
 #pragma once
-// A packet of 16 primary rays, the pixels of a 4x4 tile, in structure-of-arrays form: one SIMD
-// lane a ray (Wald et al. 2001, "Interactive Rendering with Coherent Ray Tracing"). Neighbouring
-// primary rays visit mostly the same nodes, so one node test serves the whole tile.
+// A packet of 16 rays in structure-of-arrays form, one SIMD lane a ray (Wald et al. 2001,
+// "Interactive Rendering with Coherent Ray Tracing"); for primary rays, the pixels of a 4x4 tile.
+// Neighbouring primary rays visit mostly the same nodes, so one node test serves the whole tile.
 
 #include <algorithm>
 #include <cstddef>

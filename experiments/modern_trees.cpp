@@ -1,8 +1,9 @@
 // Issue 5, items 1 to 3: today's trees beside the homework's. The homework tree (its recursive and
 // split-axis ordered traversals) against binned SAH (Wald 2007), full sweep SAH and LBVH (Karras
-// 2012), each traversed as a binary tree and collapsed into 8-wide nodes (AVX-512, AVX2, scalar):
-// warm build and collapse times, trace time of the image, and each tree's SAH cost, EPO (Aila et
-// al. 2013), shape and tests per ray as counters. Every variant's image is checked first.
+// 2012), each traversed as a binary tree (a ray or a 4x4 packet of rays at a time) and collapsed
+// into 8-wide nodes (AVX-512, AVX2, scalar): warm build and collapse times, trace time of the
+// image, and each tree's SAH cost, EPO (Aila et al. 2013), shape and tests per ray as counters.
+// Every variant's image is checked first.
 
 #include <memory>
 

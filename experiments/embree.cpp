@@ -77,11 +77,7 @@ void time_embree_build(benchmark::State& state, const embree::Device& device,
 template <class TraceFn>
 void time_embree_trace(benchmark::State& state, TraceFn trace) {
   const Camera camera;
-  for (auto _ : state) {
-    Frame frame = trace(camera);
-    benchmark::DoNotOptimize(frame.hits.data());
-    benchmark::ClobberMemory();
-  }
+  time_frames(state, camera, trace);
   state.counters["rays"] = double(camera.width) * camera.height;
 }
 
@@ -177,12 +173,7 @@ void register_all(ExperimentArgs& args) {
                                             {"slab", "williams"},
                                             {"n", count(n)}}),
                     [v, &packets](benchmark::State& state) {
-                      const Camera camera;
-                      for (auto _ : state) {
-                        Frame frame = trace_frame_packets(v->view(), camera, packets);
-                        benchmark::DoNotOptimize(frame.hits.data());
-                        benchmark::ClobberMemory();
-                      }
+                      time_trace(state, *v, packets);
                       state.counters["agreement"] = 1.0;
                     })
           ->Unit(benchmark::kMillisecond);

@@ -98,12 +98,7 @@ Counters add_trace(uint64_t n, const std::string& builder, std::shared_ptr<const
                                         {"slab", "williams"},
                                         {"n", std::to_string(n)}}),
                 [keep, fns, quality, cost](benchmark::State& state) {
-                  const Camera camera;
-                  for (auto _ : state) {
-                    Frame frame = fns.trace(camera);
-                    benchmark::DoNotOptimize(frame.hits.data());
-                    benchmark::ClobberMemory();
-                  }
+                  time_frames(state, Camera{}, fns.trace);
                   set_all(state, quality, cost);
                 })
       ->Unit(benchmark::kMillisecond);

@@ -20,8 +20,11 @@ std::string fields_name(std::string_view base, const std::string& builder,
                         const std::string& traversal, const std::string& family, uint64_t n) {
   if (traversal.empty())
     return bench_name(base, {{"builder", builder}, {"scene", family}, {"n", std::to_string(n)}});
-  return bench_name(base, {{"builder", builder}, {"traversal", traversal}, {"slab", "williams"},
-                           {"scene", family}, {"n", std::to_string(n)}});
+  return bench_name(base, {{"builder", builder},
+                           {"traversal", traversal},
+                           {"slab", "williams"},
+                           {"scene", family},
+                           {"n", std::to_string(n)}});
 }
 
 void add_homework(uint64_t n, const std::string& family) {
@@ -46,25 +49,19 @@ void add_bvh(uint64_t n, const std::string& family, const BvhBuilderInfo& builde
   auto p = std::make_shared<PreparedBvh>(prepare_bvh(n, builder, {}, family));
   require_reference_image(name + "/" + std::string(packets.name), n,
                           trace_frame_packets(p->view(), Camera{}, packets), family);
-  add_benchmark(fields_name("BM_Build", name, "", family, n),
-                [n, family, &builder](benchmark::State& state) {
-                  for (auto _ : state) {
-                    PreparedBvh built;
-                    state.SetIterationTime(
-                        seconds_of([&] { built = prepare_bvh(n, builder, {}, family); }));
-                    benchmark::DoNotOptimize(built.bvh.nodes.data());
-                  }
-                })
+  add_benchmark(
+      fields_name("BM_Build", name, "", family, n),
+      [n, family, &builder](benchmark::State& state) {
+        for (auto _ : state) {
+          PreparedBvh built;
+          state.SetIterationTime(seconds_of([&] { built = prepare_bvh(n, builder, {}, family); }));
+          benchmark::DoNotOptimize(built.bvh.nodes.data());
+        }
+      })
       ->UseManualTime()
       ->Unit(benchmark::kMillisecond);
   add_benchmark(fields_name("BM_Trace", name, std::string(packets.name), family, n),
-                [p, &packets](benchmark::State& state) {
-                  for (auto _ : state) {
-                    Frame frame = trace_frame_packets(p->view(), Camera{}, packets);
-                    benchmark::DoNotOptimize(frame.hits.data());
-                    benchmark::ClobberMemory();
-                  }
-                })
+                [p, &packets](benchmark::State& state) { time_trace(state, *p, packets); })
       ->Unit(benchmark::kMillisecond);
 }
 

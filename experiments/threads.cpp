@@ -63,12 +63,7 @@ void register_all(ExperimentArgs& args) {
                                             {"threads", std::to_string(t)},
                                             {"n", std::to_string(n)}}),
                     [sah, &packets, threads](benchmark::State& state) {
-                      const Camera camera;
-                      for (auto _ : state) {
-                        Frame frame = trace_frame_packets(sah->view(), camera, packets, threads);
-                        benchmark::DoNotOptimize(frame.hits.data());
-                        benchmark::ClobberMemory();
-                      }
+                      time_trace(state, *sah, packets, threads);
                     })
           ->UseRealTime()
           ->Unit(benchmark::kMillisecond);

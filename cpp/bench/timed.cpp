@@ -89,12 +89,16 @@ void time_bvh_build(benchmark::State& state, uint64_t n, const BvhBuilderInfo& b
 void time_trace(benchmark::State& state, const Prepared& prepared, const Traversal& traversal,
                 int threads) {
   const Camera camera;
-  for (auto _ : state) {
-    Frame frame = trace_frame(prepared.view(), camera, traversal, threads);
-    benchmark::DoNotOptimize(frame.hits.data());
-    benchmark::ClobberMemory();
-  }
+  time_frames(state, camera,
+              [&](const Camera& c) { return trace_frame(prepared.view(), c, traversal, threads); });
   state.counters["rays"] = double(camera.width) * camera.height;
+}
+
+void time_trace(benchmark::State& state, const PreparedBvh& prepared,
+                const PacketTraversal& traversal, int threads) {
+  time_frames(state, Camera{}, [&](const Camera& c) {
+    return trace_frame_packets(prepared.view(), c, traversal, threads);
+  });
 }
 
 TreeCounters tree_counters(const Prepared& prepared, const Traversal& traversal) {

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <utility>
 
+#include "bvhlab/traverse_packet.h"
 #include "prepared.h"
 
 namespace bvhlab::bench {
@@ -30,9 +31,22 @@ void time_build(benchmark::State& state, uint64_t n, const BuilderInfo& builder,
 void time_bvh_build(benchmark::State& state, uint64_t n, const BvhBuilderInfo& builder,
                     const BvhConfig& config, std::string_view family = "uniform");
 
+/* The image traced by `trace(camera)` once an iteration, kept from the optimiser. */
+template <class Trace>
+void time_frames(benchmark::State& state, const Camera& camera, Trace trace) {
+  for (auto _ : state) {
+    Frame frame = trace(camera);
+    benchmark::DoNotOptimize(frame.hits.data());
+    benchmark::ClobberMemory();
+  }
+}
+
 /* Times tracing the whole image. */
 void time_trace(benchmark::State& state, const Prepared& prepared, const Traversal& traversal,
                 int threads = 1);
+/* The same for an explicit BVH traced by 4x4 ray packets. */
+void time_trace(benchmark::State& state, const PreparedBvh& prepared,
+                const PacketTraversal& traversal, int threads = 1);
 
 /* The tree's shape and its cost per ray, as benchmark counters (measured once, untimed). */
 struct TreeCounters {

@@ -2,6 +2,8 @@
 
 #include <array>
 
+#include "registry.h"
+
 namespace bvhlab {
 
 namespace {
@@ -23,11 +25,7 @@ constexpr std::array kBuilders{
 
 std::span<const BuilderInfo> builders() { return kBuilders; }
 
-const BuilderInfo* find_builder(std::string_view name) {
-  for (const BuilderInfo& b : kBuilders)
-    if (b.name == name) return &b;
-  return nullptr;
-}
+const BuilderInfo* find_builder(std::string_view name) { return find_named(builders(), name); }
 
 void fill_leaves(std::span<const Aabb> boxes, std::span<Node> slots) {
   for (std::size_t i = 0; i < boxes.size(); ++i) slots[i] = {boxes[i], uint32_t(i)};

@@ -2,6 +2,8 @@
 
 #include <array>
 
+#include "registry.h"
+
 namespace bvhlab {
 
 namespace {
@@ -25,9 +27,7 @@ std::span<const BvhBuilderInfo> bvh_builders() {
 }
 
 const BvhBuilderInfo* find_bvh_builder(std::string_view name) {
-  for (const BvhBuilderInfo& b : kBvhBuilders)
-    if (b.name == name) return &b;
-  return nullptr;
+  return find_named(bvh_builders(), name);
 }
 
 }  // namespace bvhlab

@@ -13,6 +13,7 @@
 #include <span>
 
 #include "aabb.h"
+#include "cpu_features.h"
 #include "packet.h"
 #include "slab.h"
 #include "sphere.h"
@@ -48,14 +49,12 @@ struct PacketScalar {
   }
 };
 
-#define BVHLAB_PACKET_AVX512 __attribute__((target("avx2,fma,bmi,popcnt,avx512f,avx512vl")))
-
 struct PacketAvx512 {
   /* As PacketScalar::box: per axis the lane's sign picks the near and far plane, t = (plane -
      origin) * (1/d), and the interval narrows by maxps(near, lo) = `near > lo ? near : lo` and
      minps(far, hi) = `far < hi ? far : hi`, as SlabWilliams does. */
-  BVHLAB_PACKET_AVX512 static LaneMask box(const Aabb& box, const RayPacket& p,
-                                           const PacketHits& best, LaneMask mask, float* entry) {
+  BVHLAB_AVX512 static LaneMask box(const Aabb& box, const RayPacket& p, const PacketHits& best,
+                                    LaneMask mask, float* entry) {
     __m512 lo = _mm512_load_ps(p.tmin), hi = _mm512_load_ps(best.t);
     for (int a = 0; a < 3; ++a) {
       const __mmask16 neg = __mmask16(p.negative[a]);
@@ -74,10 +73,9 @@ struct PacketAvx512 {
   /* sphere.h's intersect, lane by lane: the same operations in the same order (dot products
      summed x, y, then z; std::min(t0, t1) is minps(t1, t0) and std::max(t0, t1) maxps(t1, t0),
      NaN included), then hit.h's rule per lane. */
-  BVHLAB_PACKET_AVX512 static void leaf(std::span<const uint32_t> prim_ids,
-                                        std::span<const Sphere> spheres, uint32_t first,
-                                        uint32_t count, const RayPacket& p, LaneMask mask,
-                                        PacketHits& best) {
+  BVHLAB_AVX512 static void leaf(std::span<const uint32_t> prim_ids,
+                                 std::span<const Sphere> spheres, uint32_t first, uint32_t count,
+                                 const RayPacket& p, LaneMask mask, PacketHits& best) {
     const __m512 ox = _mm512_load_ps(p.origin[0]), oy = _mm512_load_ps(p.origin[1]),
                  oz = _mm512_load_ps(p.origin[2]);
     const __m512 dx = _mm512_load_ps(p.dir[0]), dy = _mm512_load_ps(p.dir[1]),
@@ -128,32 +126,27 @@ struct PacketAvx512 {
      with every lane set: GCC 12's unmasked ones start from `__m512 __Y = __Y;`, which
      -Wmaybe-uninitialized reports wherever they inline (GCC bug 105593). */
   static constexpr __mmask16 kAll = 0xFFFF;
-  BVHLAB_PACKET_AVX512 static __m512 max(__m512 a, __m512 b) {
-    return _mm512_mask_max_ps(a, kAll, a, b);
-  }
-  BVHLAB_PACKET_AVX512 static __m512 min(__m512 a, __m512 b) {
-    return _mm512_mask_min_ps(a, kAll, a, b);
-  }
-  BVHLAB_PACKET_AVX512 static __m512 sqrt(__m512 a) { return _mm512_mask_sqrt_ps(a, kAll, a); }
+  BVHLAB_AVX512 static __m512 max(__m512 a, __m512 b) { return _mm512_mask_max_ps(a, kAll, a, b); }
+  BVHLAB_AVX512 static __m512 min(__m512 a, __m512 b) { return _mm512_mask_min_ps(a, kAll, a, b); }
+  BVHLAB_AVX512 static __m512 sqrt(__m512 a) { return _mm512_mask_sqrt_ps(a, kAll, a); }
   /* Float bit operations through the integer ones of AVX-512F (the float forms need DQ). */
-  BVHLAB_PACKET_AVX512 static __m512 bits_xor(__m512 a, __m512 b) {
+  BVHLAB_AVX512 static __m512 bits_xor(__m512 a, __m512 b) {
     return _mm512_castsi512_ps(_mm512_xor_si512(_mm512_castps_si512(a), _mm512_castps_si512(b)));
   }
   /* std::copysign: the magnitude of m with the sign bit of s. */
-  BVHLAB_PACKET_AVX512 static __m512 copysign(__m512 m, __m512 s) {
+  BVHLAB_AVX512 static __m512 copysign(__m512 m, __m512 s) {
     const __m512i sign = _mm512_set1_epi32(int(0x80000000u));
     return _mm512_castsi512_ps(_mm512_ternarylogic_epi32(
         sign, _mm512_castps_si512(s), _mm512_castps_si512(m), 0xCA));  // A ? B : C
   }
   /* vec3.h's dot: (ax*bx + ay*by) + az*bz. */
-  BVHLAB_PACKET_AVX512 static __m512 dot(__m512 ax, __m512 ay, __m512 az, __m512 bx, __m512 by,
-                                         __m512 bz) {
+  BVHLAB_AVX512 static __m512 dot(__m512 ax, __m512 ay, __m512 az, __m512 bx, __m512 by,
+                                  __m512 bz) {
     return _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(ax, bx), _mm512_mul_ps(ay, by)),
                          _mm512_mul_ps(az, bz));
   }
   /* t >= tmin && t <= tmax, ordered (false on NaN), within `mask`. */
-  BVHLAB_PACKET_AVX512 static __mmask16 in_range(__m512 t, __m512 tmin, __m512 tmax,
-                                                 __mmask16 mask) {
+  BVHLAB_AVX512 static __mmask16 in_range(__m512 t, __m512 tmin, __m512 tmax, __mmask16 mask) {
     return _mm512_mask_cmp_ps_mask(_mm512_mask_cmp_ps_mask(mask, t, tmin, _CMP_GE_OQ), t, tmax,
                                    _CMP_LE_OQ);
   }

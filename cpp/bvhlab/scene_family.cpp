@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 
+#include "registry.h"
 #include "rng.h"
 
 namespace bvhlab {
@@ -58,9 +59,7 @@ constexpr std::array kFamilies{
 std::span<const SceneFamily> scene_families() { return kFamilies; }
 
 const SceneFamily* find_scene_family(std::string_view name) {
-  for (const SceneFamily& f : kFamilies)
-    if (f.name == name) return &f;
-  return nullptr;
+  return find_named(scene_families(), name);
 }
 
 Scene make_scene(const SceneFamily& family, uint64_t n, uint64_t seed) {

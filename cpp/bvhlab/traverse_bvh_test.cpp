@@ -126,15 +126,20 @@ INSTANTIATE_TEST_SUITE_P(SceneSizes, BvhTraversal,
                          testing::Values(1, 2, 3, 7, 8, 9, 1000, 1023, 1025, 4096));
 
 /* Every builder's trees by every traversal, exact on every pixel of the small camera: no
-   allowance for ill-conditioning, as the homework tree's test. */
-void expect_every_pixel_matches(std::span<const Sphere> spheres) {
+   allowance for ill-conditioning, as the homework tree's test; `also(what, hits)` checks more. */
+template <class Also = void (*)(const std::string&, const std::vector<Hit>&)>
+void expect_every_pixel_matches(
+    std::span<const Sphere> spheres,
+    Also also = [](const std::string&, const std::vector<Hit>&) {}) {
   const Camera camera = test::small_camera();
   const std::vector<Ray> rays = test::camera_rays(camera);
   const std::vector<test::Reference> refs = test::references(spheres, rays);
   int ill = 0;
   for (const Trees& t : all_trees(spheres)) {
     for_each_traversal(t, [&](const std::string& what, auto trace) {
-      EXPECT_EQ(mismatches(spheres, rays, trace(rays), refs, false, what, ill), 0) << what;
+      const std::vector<Hit> hits = trace(rays);
+      EXPECT_EQ(mismatches(spheres, rays, hits, refs, false, what, ill), 0) << what;
+      also(what, hits);
     });
   }
 }
@@ -205,17 +210,9 @@ TEST(BvhTraversal, DuplicateSpheresTieToTheLowerIndex) {
   const Scene base = make_uniform_scene(500);
   std::vector<Sphere> spheres(base.spheres.begin(), base.spheres.end());
   spheres.insert(spheres.end(), base.spheres.begin(), base.spheres.end());
-  const Camera camera = test::small_camera();
-  const std::vector<Ray> rays = test::camera_rays(camera);
-  const std::vector<test::Reference> refs = test::references(spheres, rays);
-  int ill = 0;
-  for (const Trees& t : all_trees(spheres)) {
-    for_each_traversal(t, [&](const std::string& what, auto trace) {
-      const std::vector<Hit> hits = trace(rays);
-      EXPECT_EQ(mismatches(spheres, rays, hits, refs, false, what, ill), 0) << what;
-      for (const Hit& h : hits) ASSERT_TRUE(h.prim == kNoHit || h.prim < 500) << what;
-    });
-  }
+  expect_every_pixel_matches(spheres, [](const std::string& what, const std::vector<Hit>& hits) {
+    for (const Hit& h : hits) ASSERT_TRUE(h.prim == kNoHit || h.prim < 500) << what;
+  });
 }
 
 TEST(BvhTraversal, EmptyTreeMisses) {

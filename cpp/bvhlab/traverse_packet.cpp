@@ -5,6 +5,7 @@
 
 #include "packet_kernels.h"
 #include "parallel.h"
+#include "registry.h"
 
 namespace bvhlab {
 
@@ -72,29 +73,19 @@ void scalar_fast(const BvhView& b, const RayPacket& p, PacketHits& h) {
 void scalar_counted(const BvhView& b, const RayPacket& p, PacketHits& h, PacketStats& s) {
   trace_packet<PacketScalar>(b, p, h, s);
 }
-BVHLAB_PACKET_AVX512 __attribute__((flatten)) void avx512_fast(const BvhView& b, const RayPacket& p,
-                                                               PacketHits& h) {
+BVHLAB_AVX512 __attribute__((flatten)) void avx512_fast(const BvhView& b, const RayPacket& p,
+                                                        PacketHits& h) {
   NoStats none{};
   trace_packet<PacketAvx512>(b, p, h, none);
 }
-BVHLAB_PACKET_AVX512 __attribute__((flatten)) void avx512_counted(const BvhView& b,
-                                                                  const RayPacket& p, PacketHits& h,
-                                                                  PacketStats& s) {
+BVHLAB_AVX512 __attribute__((flatten)) void avx512_counted(const BvhView& b, const RayPacket& p,
+                                                           PacketHits& h, PacketStats& s) {
   trace_packet<PacketAvx512>(b, p, h, s);
 }
 
-bool has_avx512() {
-  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
-         __builtin_cpu_supports("bmi") && __builtin_cpu_supports("popcnt") &&
-         __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl");
-}
-bool always() {
-  return true;
-}
-
 constexpr std::array kPacketTraversals{
-    PacketTraversal{"packet16_avx512", has_avx512, avx512_fast, avx512_counted},
-    PacketTraversal{"packet16_scalar", always, scalar_fast, scalar_counted},
+    PacketTraversal{"packet16_avx512", cpu_has_avx512, avx512_fast, avx512_counted},
+    PacketTraversal{"packet16_scalar", cpu_has_any, scalar_fast, scalar_counted},
 };
 
 /* Calls fn(packet, x0, y0) for every 4x4 tile, rows of tiles shared among `threads`. */
@@ -126,15 +117,11 @@ std::span<const PacketTraversal> packet_traversals() {
 }
 
 const PacketTraversal* find_packet_traversal(std::string_view name) {
-  for (const PacketTraversal& t : kPacketTraversals)
-    if (t.name == name) return &t;
-  return nullptr;
+  return find_named(packet_traversals(), name);
 }
 
 const PacketTraversal& fastest_packet_traversal() {
-  for (const PacketTraversal& t : kPacketTraversals)
-    if (t.supported()) return t;
-  return kPacketTraversals.back();
+  return first_supported(packet_traversals());
 }
 
 Frame trace_frame_packets(const BvhView& bvh, const Camera& camera, const PacketTraversal& t,

@@ -3,6 +3,7 @@
 #include <array>
 #include <type_traits>
 
+#include "registry.h"
 #include "traverse.h"
 #include "traverse_bvh.h"
 #include "wide_kernels.h"
@@ -99,21 +100,10 @@ BVHLAB_AVX512 __attribute__((flatten)) Hit avx512_counted(const WideView& w, con
   return trace_wide<WideAvx512>(w, r, s);
 }
 
-bool has_avx2() {
-  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
-         __builtin_cpu_supports("bmi") && __builtin_cpu_supports("popcnt");
-}
-bool has_avx512() {
-  return has_avx2() && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl");
-}
-bool always() {
-  return true;
-}
-
 constexpr std::array kWideTraversals{
-    WideTraversal{"wide8_avx512", has_avx512, avx512_fast, avx512_counted},
-    WideTraversal{"wide8_avx2", has_avx2, avx2_fast, avx2_counted},
-    WideTraversal{"wide8_scalar", always, scalar_fast, scalar_counted},
+    WideTraversal{"wide8_avx512", cpu_has_avx512, avx512_fast, avx512_counted},
+    WideTraversal{"wide8_avx2", cpu_has_avx2, avx2_fast, avx2_counted},
+    WideTraversal{"wide8_scalar", cpu_has_any, scalar_fast, scalar_counted},
 };
 
 }  // namespace
@@ -123,15 +113,11 @@ std::span<const WideTraversal> wide_traversals() {
 }
 
 const WideTraversal* find_wide_traversal(std::string_view name) {
-  for (const WideTraversal& t : kWideTraversals)
-    if (t.name == name) return &t;
-  return nullptr;
+  return find_named(wide_traversals(), name);
 }
 
 const WideTraversal& fastest_wide_traversal() {
-  for (const WideTraversal& t : kWideTraversals)
-    if (t.supported()) return t;
-  return kWideTraversals.back();
+  return first_supported(wide_traversals());
 }
 
 }  // namespace bvhlab

@@ -13,6 +13,7 @@
 
 #include <cstdint>
 
+#include "cpu_features.h"
 #include "ray.h"
 #include "wide_bvh.h"
 
@@ -50,9 +51,6 @@ struct WideScalar {
     return k;
   }
 };
-
-#define BVHLAB_AVX2 __attribute__((target("avx2,fma,bmi,popcnt")))
-#define BVHLAB_AVX512 __attribute__((target("avx2,fma,bmi,popcnt,avx512f,avx512vl")))
 
 /* The entry vector (tmin per lane) and tmax per lane; AVX2 and AVX-512 alike. */
 struct Interval8 {

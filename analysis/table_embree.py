@@ -44,7 +44,7 @@ def fastest_embree(embree: pd.DataFrame, n: int) -> tuple[str, pd.Series]:
 
 
 def _sah(g: pd.DataFrame) -> float:
-    """The tree's SAH in Embree's cost model (quality_wide.h), where the run measured it."""
+    """The tree's SAH in Embree's cost model (bvh/wide/quality.h), where the run measured it."""
     return float(g["embree_sah"].median()) if "embree_sah" in g and g["embree_sah"].notna().any() \
         else np.nan
 

@@ -13,9 +13,9 @@
 
 #include "bench/harness.h"
 #include "bench/timed.h"
-#include "bvhlab/quality.h"
-#include "bvhlab/quality_wide.h"
-#include "bvhlab/traverse_packet.h"
+#include "bvhlab/bvh/packet/traverse.h"
+#include "bvhlab/bvh/wide/quality.h"
+#include "bvhlab/homework/quality.h"
 #include "embree/embree_spheres.h"
 
 namespace bvhlab::bench {
@@ -158,7 +158,7 @@ void register_all(ExperimentArgs& args) {
       const std::string name(builder.name);
       require_reference_image(name + "/" + std::string(packets.name), n,
                               trace_frame_packets(v->view(), Camera{}, packets));
-      // Its SAH in Embree's cost model (quality_wide.h), beside Embree's own embree_sah.
+      // Its SAH in Embree's cost model (bvh/wide/quality.h), beside Embree's own embree_sah.
       const double sah = embree_scale_sah(collapse_to_wide(v->bvh));
       if (n <= builds_up_to)
         add_benchmark(bench_name("BM_Build", {{"builder", name}, {"n", count(n)}}),

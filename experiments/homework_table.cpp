@@ -9,8 +9,9 @@ namespace bvhlab::bench {
 namespace {
 
 void register_all(ExperimentArgs& args) {
-  const auto sizes = args.integers("spheres", {1, 10, 100, 1000, 10000, 100000, 500000, 1000000,
-                                               10000000}, 1, Node::kMaxPrims - 1);
+  const auto sizes =
+      args.integers("spheres", {1, 10, 100, 1000, 10000, 100000, 500000, 1000000, 10000000}, 1,
+                    Node::kMaxPrims - 1);
   const auto modes = args.words("modes", {"cold", "cold4k", "warm"});
   // 4 KiB pages only up to this N: they show the cost of page faults at every size below, and
   // a cold4k build at 10^7 takes seconds each.
@@ -28,8 +29,9 @@ void register_all(ExperimentArgs& args) {
       const BuildMode m = build_mode_named(mode);
       if (m == BuildMode::cold4k && n > small_pages_max) continue;
       add_benchmark(
-          bench_name("BM_Build", {{"builder", "homework"}, {"cutoff", "8"}, {"mode", mode},
-                                  {"n", std::to_string(n)}}),
+          bench_name(
+              "BM_Build",
+              {{"builder", "homework"}, {"cutoff", "8"}, {"mode", mode}, {"n", std::to_string(n)}}),
           [n, &builder, m, counters](benchmark::State& state) {
             time_build(state, n, builder, BuildConfig{}, m);
             set_counters(state, counters);
@@ -37,13 +39,14 @@ void register_all(ExperimentArgs& args) {
           ->UseManualTime()
           ->Unit(benchmark::kMillisecond);
     }
-    add_benchmark(
-        bench_name("BM_Trace", {{"builder", "homework"}, {"traversal", "recursive"},
-                                {"slab", "williams"}, {"n", std::to_string(n)}}),
-        [prepared, &traversal, counters](benchmark::State& state) {
-          time_trace(state, *prepared, traversal);
-          set_counters(state, counters);
-        })
+    add_benchmark(bench_name("BM_Trace", {{"builder", "homework"},
+                                          {"traversal", "recursive"},
+                                          {"slab", "williams"},
+                                          {"n", std::to_string(n)}}),
+                  [prepared, &traversal, counters](benchmark::State& state) {
+                    time_trace(state, *prepared, traversal);
+                    set_counters(state, counters);
+                  })
         ->Unit(benchmark::kMillisecond);
   }
 }

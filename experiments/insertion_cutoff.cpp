@@ -7,7 +7,7 @@
 
 #include "bench/harness.h"
 #include "bench/timed.h"
-#include "bvhlab/rng.h"
+#include "bvhlab/geom/rng.h"
 
 namespace bvhlab::bench {
 namespace {
@@ -20,9 +20,8 @@ void time_select(benchmark::State& state, std::size_t n, std::size_t cutoff) {
   std::vector<float> work(n);
   for (auto _ : state) {
     std::copy(keys.begin(), keys.end(), work.begin());
-    state.SetIterationTime(seconds_of([&] {
-      quickselect(std::span<float>(work), n / 2, cutoff, std::less<float>{});
-    }));
+    state.SetIterationTime(seconds_of(
+        [&] { quickselect(std::span<float>(work), n / 2, cutoff, std::less<float>{}); }));
     benchmark::DoNotOptimize(work.data());
     benchmark::ClobberMemory();
   }
@@ -30,8 +29,8 @@ void time_select(benchmark::State& state, std::size_t n, std::size_t cutoff) {
 
 void register_all(ExperimentArgs& args) {
   const auto sizes = args.integers("spheres", {10000, 100000, 1000000}, 1, Node::kMaxPrims - 1);
-  const auto cutoffs = args.integers("cutoffs", {1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64, 128},
-                                     1, kMaxCutoff);
+  const auto cutoffs =
+      args.integers("cutoffs", {1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64, 128}, 1, kMaxCutoff);
   args.reject_unused();
   const BuilderInfo& builder = builder_named("homework");
   for (const uint64_t n : sizes) {
@@ -42,7 +41,8 @@ void register_all(ExperimentArgs& args) {
                               trace_frame(p.view(), Camera{}, traversal_named("recursive")));
       add_benchmark(bench_name("BM_Build", {{"builder", "homework"},
                                             {"cutoff", std::to_string(cutoff)},
-                                            {"mode", "warm"}, {"n", std::to_string(n)}}),
+                                            {"mode", "warm"},
+                                            {"n", std::to_string(n)}}),
                     [n, cutoff, &builder](benchmark::State& state) {
                       time_build(state, n, builder, BuildConfig{cutoff}, BuildMode::warm);
                     })
@@ -61,6 +61,5 @@ void register_all(ExperimentArgs& args) {
 }  // namespace bvhlab::bench
 
 int main(int argc, char** argv) {
-  return bvhlab::bench::run_experiment(argc, argv, "insertion_cutoff",
-                                       bvhlab::bench::register_all);
+  return bvhlab::bench::run_experiment(argc, argv, "insertion_cutoff", bvhlab::bench::register_all);
 }

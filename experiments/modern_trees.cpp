@@ -9,12 +9,12 @@
 
 #include "bench/harness.h"
 #include "bench/timed.h"
-#include "bvhlab/bvh.h"
-#include "bvhlab/quality_bvh.h"
-#include "bvhlab/trace_rays.h"
-#include "bvhlab/traverse_bvh.h"
-#include "bvhlab/traverse_packet.h"
-#include "bvhlab/traverse_wide.h"
+#include "bvhlab/bvh/bvh.h"
+#include "bvhlab/bvh/packet/traverse.h"
+#include "bvhlab/bvh/quality.h"
+#include "bvhlab/bvh/traverse.h"
+#include "bvhlab/bvh/wide/traverse.h"
+#include "bvhlab/trace/trace_rays.h"
 
 namespace bvhlab::bench {
 namespace {

@@ -17,8 +17,8 @@ bool same_tree(const CompleteTree& a, const CompleteTree& b) {
 }
 
 void register_all(ExperimentArgs& args) {
-  const auto sizes = args.integers("spheres", {1000, 10000, 100000, 1000000, 10000000}, 1,
-                                   Node::kMaxPrims - 1);
+  const auto sizes =
+      args.integers("spheres", {1000, 10000, 100000, 1000000, 10000000}, 1, Node::kMaxPrims - 1);
   const auto names = args.words("builders", {"homework", "nth_element", "sort", "presort"});
   // Sorting every subarray is O(N log^2 N): at 10^7, 9 repetitions would take two minutes.
   const uint64_t sort_max = args.integers("sort_max_spheres", {UINT64_MAX}).front();
@@ -35,12 +35,15 @@ void register_all(ExperimentArgs& args) {
       const Prepared p = prepare(n, name);
       if (!same_tree(p.tree, reference.tree))
         usage_error(name + " builds another tree than homework at N=" + std::to_string(n));
-      require_reference_image(name, n, trace_frame(p.view(), Camera{}, traversal_named("recursive")));
-      add_benchmark(bench_name("BM_Build", {{"builder", name}, {"cutoff", "8"}, {"mode", "warm"},
-                                            {"n", std::to_string(n)}}),
-                    [n, &builder](benchmark::State& state) {
-                      time_build(state, n, builder, BuildConfig{}, BuildMode::warm);
-                    })
+      require_reference_image(name, n,
+                              trace_frame(p.view(), Camera{}, traversal_named("recursive")));
+      add_benchmark(
+          bench_name(
+              "BM_Build",
+              {{"builder", name}, {"cutoff", "8"}, {"mode", "warm"}, {"n", std::to_string(n)}}),
+          [n, &builder](benchmark::State& state) {
+            time_build(state, n, builder, BuildConfig{}, BuildMode::warm);
+          })
           ->UseManualTime()
           ->Unit(benchmark::kMillisecond);
     }

@@ -6,7 +6,7 @@
 
 #include "bench/harness.h"
 #include "bench/timed.h"
-#include "bvhlab/quality.h"
+#include "bvhlab/homework/quality.h"
 
 namespace bvhlab::bench {
 namespace {
@@ -22,8 +22,10 @@ void register_all(ExperimentArgs& args) {
     require_reference_image("homework", n, trace_frame(p->view(), Camera{}, traversal));
     const TreeCounters counters = tree_counters(*p, traversal);
     const TreeQuality q = tree_quality(p->tree.nodes, p->leaf_spheres);
-    add_benchmark(bench_name("BM_Trace", {{"builder", "homework"}, {"traversal", "recursive"},
-                                          {"slab", "williams"}, {"n", std::to_string(n)}}),
+    add_benchmark(bench_name("BM_Trace", {{"builder", "homework"},
+                                          {"traversal", "recursive"},
+                                          {"slab", "williams"},
+                                          {"n", std::to_string(n)}}),
                   [p, &traversal, counters, q](benchmark::State& state) {
                     time_trace(state, *p, traversal);
                     set_counters(state, counters);

@@ -10,8 +10,8 @@
 
 #include "bench/harness.h"
 #include "bench/timed.h"
-#include "bvhlab/bvh.h"
-#include "bvhlab/traverse_packet.h"
+#include "bvhlab/bvh/bvh.h"
+#include "bvhlab/bvh/packet/traverse.h"
 
 namespace bvhlab::bench {
 namespace {

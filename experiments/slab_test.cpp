@@ -10,9 +10,9 @@
 
 #include "bench/harness.h"
 #include "bench/timed.h"
-#include "bvhlab/reference.h"
-#include "bvhlab/rng.h"
-#include "bvhlab/slab.h"
+#include "bvhlab/geom/reference.h"
+#include "bvhlab/geom/rng.h"
+#include "bvhlab/geom/slab.h"
 
 namespace bvhlab::bench {
 namespace {
@@ -24,7 +24,9 @@ struct Pair {
   RayInv ray;
 };
 
-float uniform(SplitMix64& rng, float lo, float hi) { return lo + (hi - lo) * rng.next_float(); }
+float uniform(SplitMix64& rng, float lo, float hi) {
+  return lo + (hi - lo) * rng.next_float();
+}
 
 /* kPairs random ray-box pairs of which hit_percent % hit, in random order; pairs the double
    reference finds within 1e-4 of grazing are left out, so every correct test agrees on all. */
@@ -78,8 +80,10 @@ void register_slab(const std::vector<uint64_t>& rates, const std::vector<uint64_
     const Traversal& traversal = traversal_named("recursive", name);
     require_reference_image("recursive/" + name, n, trace_frame(p->view(), Camera{}, traversal));
     const TreeCounters counters = tree_counters(*p, traversal);
-    add_benchmark(bench_name("BM_Trace", {{"builder", "homework"}, {"traversal", "recursive"},
-                                          {"slab", name}, {"n", std::to_string(n)}}),
+    add_benchmark(bench_name("BM_Trace", {{"builder", "homework"},
+                                          {"traversal", "recursive"},
+                                          {"slab", name},
+                                          {"n", std::to_string(n)}}),
                   [p, &traversal, counters](benchmark::State& state) {
                     time_trace(state, *p, traversal);
                     set_counters(state, counters);

@@ -5,14 +5,14 @@
 
 #include "bench/harness.h"
 #include "bench/timed.h"
-#include "bvhlab/quality.h"
+#include "bvhlab/homework/quality.h"
 
 namespace bvhlab::bench {
 namespace {
 
 void register_all(ExperimentArgs& args) {
-  const auto sizes = args.integers("spheres", {10000, 100000, 1000000, 10000000}, 1,
-                                   Node::kMaxPrims - 1);
+  const auto sizes =
+      args.integers("spheres", {10000, 100000, 1000000, 10000000}, 1, Node::kMaxPrims - 1);
   const auto names = args.words("builders", {"homework", "longest_axis"});
   args.reject_unused();
   const Traversal& traversal = traversal_named("recursive");
@@ -30,16 +30,20 @@ void register_all(ExperimentArgs& args) {
         state.counters["area_weighted_aspect"] = q.area_weighted_aspect;
         state.counters["thin_fraction"] = q.thin_fraction;
       };
-      add_benchmark(bench_name("BM_Build", {{"builder", name}, {"cutoff", "8"}, {"mode", "cold"},
-                                            {"n", std::to_string(n)}}),
-                    [n, &builder, set_all](benchmark::State& state) {
-                      time_build(state, n, builder, BuildConfig{}, BuildMode::cold);
-                      set_all(state);
-                    })
+      add_benchmark(
+          bench_name(
+              "BM_Build",
+              {{"builder", name}, {"cutoff", "8"}, {"mode", "cold"}, {"n", std::to_string(n)}}),
+          [n, &builder, set_all](benchmark::State& state) {
+            time_build(state, n, builder, BuildConfig{}, BuildMode::cold);
+            set_all(state);
+          })
           ->UseManualTime()
           ->Unit(benchmark::kMillisecond);
-      add_benchmark(bench_name("BM_Trace", {{"builder", name}, {"traversal", "recursive"},
-                                            {"slab", "williams"}, {"n", std::to_string(n)}}),
+      add_benchmark(bench_name("BM_Trace", {{"builder", name},
+                                            {"traversal", "recursive"},
+                                            {"slab", "williams"},
+                                            {"n", std::to_string(n)}}),
                     [p, &traversal, set_all](benchmark::State& state) {
                       time_trace(state, *p, traversal);
                       set_all(state);

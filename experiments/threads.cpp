@@ -6,7 +6,7 @@
 
 #include "bench/harness.h"
 #include "bench/timed.h"
-#include "bvhlab/traverse_packet.h"
+#include "bvhlab/bvh/packet/traverse.h"
 
 namespace bvhlab::bench {
 namespace {

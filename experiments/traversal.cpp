@@ -11,7 +11,8 @@ namespace {
 
 void register_all(ExperimentArgs& args) {
   const auto sizes = args.integers("spheres", {10000, 1000000, 10000000}, 1, Node::kMaxPrims - 1);
-  const auto names = args.words("traversals", {"recursive", "stack", "ordered_axis", "ordered_entry"});
+  const auto names =
+      args.words("traversals", {"recursive", "stack", "ordered_axis", "ordered_entry"});
   args.reject_unused();
   for (const std::string& name : names) traversal_named(name);
   for (const uint64_t n : sizes) {
@@ -21,8 +22,10 @@ void register_all(ExperimentArgs& args) {
       const Traversal& traversal = traversal_named(name);
       require_reference_image(name, n, trace_frame(p->view(), Camera{}, traversal));
       const TreeCounters counters = tree_counters(*p, traversal);
-      add_benchmark(bench_name("BM_Trace", {{"builder", "homework"}, {"traversal", name},
-                                            {"slab", "williams"}, {"n", std::to_string(n)}}),
+      add_benchmark(bench_name("BM_Trace", {{"builder", "homework"},
+                                            {"traversal", name},
+                                            {"slab", "williams"},
+                                            {"n", std::to_string(n)}}),
                     [p, &traversal, counters](benchmark::State& state) {
                       time_trace(state, *p, traversal);
                       set_counters(state, counters);

@@ -7,8 +7,8 @@
 #include <fstream>
 #include <memory>
 
-#include "bvhlab/camera.h"
-#include "bvhlab/scene.h"
+#include "bvhlab/geom/camera.h"
+#include "bvhlab/scene/scene.h"
 
 namespace bvhlab::bench {
 

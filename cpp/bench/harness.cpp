@@ -25,7 +25,9 @@ std::size_t repetitions_flag(int argc, char** argv) {
 
 }  // namespace
 
-void progress(const std::string& what) { std::fprintf(stderr, "  %s\n", what.c_str()); }
+void progress(const std::string& what) {
+  std::fprintf(stderr, "  %s\n", what.c_str());
+}
 
 benchmark::internal::Benchmark* add_benchmark(const std::string& name,
                                               std::function<void(benchmark::State&)> body) {

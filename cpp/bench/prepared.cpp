@@ -7,10 +7,10 @@
 #include <memory>
 
 #include "args.h"
-#include "bvhlab/parallel.h"
-#include "bvhlab/reference.h"
-#include "bvhlab/rng.h"
-#include "bvhlab/scene_family.h"
+#include "bvhlab/geom/reference.h"
+#include "bvhlab/geom/rng.h"
+#include "bvhlab/scene/scene_family.h"
+#include "bvhlab/util/parallel.h"
 
 namespace bvhlab::bench {
 

@@ -6,11 +6,11 @@
 #include <string>
 #include <string_view>
 
-#include "bvhlab/build.h"
-#include "bvhlab/bvh.h"
-#include "bvhlab/scene.h"
-#include "bvhlab/trace.h"
-#include "bvhlab/traverse_bvh.h"
+#include "bvhlab/bvh/bvh.h"
+#include "bvhlab/bvh/traverse.h"
+#include "bvhlab/homework/build.h"
+#include "bvhlab/scene/scene.h"
+#include "bvhlab/trace/trace.h"
 
 namespace bvhlab::bench {
 

@@ -1,7 +1,7 @@
 #include "timed.h"
 
 #include "args.h"
-#include "bvhlab/parallel.h"
+#include "bvhlab/util/parallel.h"
 #include "harness.h"
 
 namespace bvhlab::bench {

@@ -9,7 +9,7 @@
 #include <string_view>
 #include <utility>
 
-#include "bvhlab/traverse_packet.h"
+#include "bvhlab/bvh/packet/traverse.h"
 #include "prepared.h"
 
 namespace bvhlab::bench {

@@ -9,11 +9,11 @@
 #include <optional>
 #include <span>
 
-#include "bvhlab/camera.h"
-#include "bvhlab/hit.h"
-#include "bvhlab/ray.h"
-#include "bvhlab/sphere.h"
-#include "bvhlab/trace.h"
+#include "bvhlab/geom/camera.h"
+#include "bvhlab/geom/hit.h"
+#include "bvhlab/geom/ray.h"
+#include "bvhlab/geom/sphere.h"
+#include "bvhlab/trace/trace.h"
 #include "embree/embree_device.h"
 #include "embree/embree_stats.h"
 

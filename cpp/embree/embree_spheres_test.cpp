@@ -9,12 +9,12 @@
 #include <string>
 #include <vector>
 
-#include "bvhlab/build.h"
-#include "bvhlab/reference.h"
-#include "bvhlab/rng.h"
-#include "bvhlab/scene.h"
-#include "bvhlab/testing.h"
-#include "bvhlab/trace.h"
+#include "bvhlab/geom/reference.h"
+#include "bvhlab/geom/rng.h"
+#include "bvhlab/homework/build.h"
+#include "bvhlab/scene/scene.h"
+#include "bvhlab/testing/testing.h"
+#include "bvhlab/trace/trace.h"
 #include "embree/stdout_capture.h"
 
 namespace bvhlab::embree {

@@ -2,12 +2,12 @@
 
 #include <chrono>
 
-#include "bvhlab/bvh.h"
-#include "bvhlab/parallel.h"
-#include "bvhlab/trace_rays.h"
-#include "bvhlab/traverse_bvh.h"
-#include "bvhlab/traverse_packet.h"
-#include "bvhlab/traverse_wide.h"
+#include "bvhlab/bvh/bvh.h"
+#include "bvhlab/bvh/packet/traverse.h"
+#include "bvhlab/bvh/traverse.h"
+#include "bvhlab/bvh/wide/traverse.h"
+#include "bvhlab/trace/trace_rays.h"
+#include "bvhlab/util/parallel.h"
 #include "embree/embree_spheres.h"
 
 namespace bvhlab::cli {

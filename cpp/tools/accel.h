@@ -6,8 +6,8 @@
 #include <span>
 #include <string>
 
-#include "bvhlab/node.h"
-#include "bvhlab/trace.h"
+#include "bvhlab/homework/node.h"
+#include "bvhlab/trace/trace.h"
 #include "render_request.h"
 
 namespace bvhlab::cli {
@@ -28,8 +28,8 @@ class Accel {
   /* The homework's tree, for images of the hierarchy; nullptr for the other structures. */
   virtual const CompleteTree* complete_tree() const { return nullptr; }
 
-  std::string traversal;  /* the traversal's name, as the report prints it */
-  std::string slab;       /* the box test's */
+  std::string traversal; /* the traversal's name, as the report prints it */
+  std::string slab;      /* the box test's */
   double build_seconds = 0;
 };
 

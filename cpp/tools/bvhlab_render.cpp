@@ -6,11 +6,11 @@
 #include <iostream>
 #include <limits>
 
-#include "bvhlab/image.h"
-#include "bvhlab/json.h"
-#include "bvhlab/memory.h"
-#include "bvhlab/trace.h"
 #include "accel.h"
+#include "bvhlab/io/image.h"
+#include "bvhlab/io/json.h"
+#include "bvhlab/io/memory.h"
+#include "bvhlab/trace/trace.h"
 #include "render_request.h"
 
 namespace {
@@ -78,7 +78,8 @@ int run(int argc, char** argv) {
   json.add("sphere_tests_per_ray", r.counts ? double(cost.total.sphere_tests) / rays : none);
   json.add("bytes", r.embree ? none : double(accel->bytes()));
   json.add("peak_rss_bytes", peak).add("baseline_rss_bytes", baseline_rss);
-  json.add("peak_bytes_per_sphere", double(peak - std::min(peak, baseline_rss)) / double(r.spheres));
+  json.add("peak_bytes_per_sphere",
+           double(peak - std::min(peak, baseline_rss)) / double(r.spheres));
   std::cout << json.str() << "\n";
   return 0;
 }

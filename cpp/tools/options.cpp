@@ -30,11 +30,17 @@ void Options::parse(int argc, const char* const* argv) {
   }
 }
 
-const Options::Spec& Options::spec(const std::string& name) const { return specs_.at(name); }
+const Options::Spec& Options::spec(const std::string& name) const {
+  return specs_.at(name);
+}
 
-bool Options::given(const std::string& name) const { return spec(name).given; }
+bool Options::given(const std::string& name) const {
+  return spec(name).given;
+}
 
-const std::string& Options::text(const std::string& name) const { return spec(name).value; }
+const std::string& Options::text(const std::string& name) const {
+  return spec(name).value;
+}
 
 uint64_t Options::integer(const std::string& name, uint64_t lo, uint64_t hi) const {
   const std::string& v = text(name);
@@ -43,8 +49,7 @@ uint64_t Options::integer(const std::string& name, uint64_t lo, uint64_t hi) con
   const std::string range = " from " + std::to_string(lo) + " to " + std::to_string(hi);
   if (v.empty() || ec != std::errc() || end != v.data() + v.size())
     throw UsageError("--" + name + " must be a whole number" + range + ", got '" + v + "'");
-  if (x < lo || x > hi)
-    throw UsageError("--" + name + " must be" + range + ", got " + v);
+  if (x < lo || x > hi) throw UsageError("--" + name + " must be" + range + ", got " + v);
   return x;
 }
 

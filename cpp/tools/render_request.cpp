@@ -6,11 +6,11 @@
 #include <filesystem>
 #include <sstream>
 
-#include "bvhlab/json.h"
-#include "bvhlab/memory.h"
-#include "bvhlab/traverse_packet.h"
-#include "bvhlab/traverse_wide.h"
-#include "bvhlab/tuned.h"
+#include "bvhlab/bvh/packet/traverse.h"
+#include "bvhlab/bvh/wide/traverse.h"
+#include "bvhlab/io/json.h"
+#include "bvhlab/io/memory.h"
+#include "bvhlab/io/tuned.h"
 
 namespace bvhlab::cli {
 

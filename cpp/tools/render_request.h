@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "bvhlab/build.h"
-#include "bvhlab/bvh.h"
-#include "bvhlab/camera.h"
-#include "bvhlab/scene_family.h"
-#include "bvhlab/traverse.h"
+#include "bvhlab/bvh/bvh.h"
+#include "bvhlab/geom/camera.h"
+#include "bvhlab/homework/build.h"
+#include "bvhlab/homework/traverse.h"
+#include "bvhlab/scene/scene_family.h"
 #include "options.h"
 
 namespace bvhlab::cli {
@@ -20,13 +20,13 @@ struct RenderRequest {
   uint64_t seed;
   Camera camera;
   std::string builder_name;
-  const BuilderInfo* builder = nullptr;         /* the homework's tree and its variants, or */
-  const BvhBuilderInfo* bvh_builder = nullptr;  /* an explicit BVH, or */
-  bool embree = false;                          /* Intel Embree */
+  const BuilderInfo* builder = nullptr;        /* the homework's tree and its variants, or */
+  const BvhBuilderInfo* bvh_builder = nullptr; /* an explicit BVH, or */
+  bool embree = false;                         /* Intel Embree */
   BuildConfig config;
   BvhConfig bvh_config;
-  std::string cutoff_from;  /* "option", "tuned" or "default" */
-  std::string traversal;    /* a name of traverse.h's, binary or wide8*, or rtcIntersect1/16 */
+  std::string cutoff_from; /* "option", "tuned" or "default" */
+  std::string traversal;   /* a name of traverse.h's, binary or wide8*, or rtcIntersect1/16 */
   std::string slab;
   int threads;
   bool counts;

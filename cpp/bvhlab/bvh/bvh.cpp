@@ -1,0 +1,33 @@
+#include "bvhlab/bvh/bvh.h"
+
+#include <array>
+
+#include "bvhlab/util/registry.h"
+
+namespace bvhlab {
+
+namespace {
+
+constexpr std::array kBvhBuilders{
+    BvhBuilderInfo{"sah_binned",
+                   "binned SAH (Wald 2007): centroid bins on each axis, best of the three",
+                   build_sah_binned, 32},
+    // Three sorted orders of references, a partition scratch, the sort's keys, the suffix costs.
+    BvhBuilderInfo{"sah_sweep", "full sweep SAH: every split of each axis' sorted order",
+                   build_sah_sweep, 3 * 32 + 32 + 16 + 3 * 4 + 1},
+    BvhBuilderInfo{"lbvh",
+                   "LBVH (Karras 2012): 30-bit Morton codes, split at the highest differing bit",
+                   build_lbvh, 16},
+};
+
+}  // namespace
+
+std::span<const BvhBuilderInfo> bvh_builders() {
+  return kBvhBuilders;
+}
+
+const BvhBuilderInfo* find_bvh_builder(std::string_view name) {
+  return find_named(bvh_builders(), name);
+}
+
+}  // namespace bvhlab

@@ -1,0 +1,80 @@
+#pragma once
+// An explicit binary BVH as plain data (after madmann91/bvh v2): nodes in one array, children
+// side by side, leaves holding runs of a primitive index array. Unlike the homework's implicit
+// tree (node.h) a leaf may hold several primitives and the shape follows the geometry. Builders
+// take only boxes, know nothing of spheres, and are chosen by name like build.h's.
+
+#include <cstdint>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "bvhlab/geom/aabb.h"
+
+namespace bvhlab {
+
+/* count == 0: an interior node whose children are nodes[first] and nodes[first + 1];
+   count > 0: a leaf of the primitives prim_ids[first, first + count). */
+struct BvhNode {
+  Aabb box;
+  uint32_t first;
+  uint32_t count;
+
+  bool is_leaf() const { return count != 0; }
+};
+static_assert(sizeof(BvhNode) == 32);
+
+/* nodes[0] is the root; every child has a higher index than its parent. */
+struct Bvh {
+  std::vector<BvhNode> nodes;
+  std::vector<uint32_t> prim_ids;
+
+  std::size_t bytes() const {
+    return nodes.size() * sizeof(BvhNode) + prim_ids.size() * sizeof(uint32_t);
+  }
+};
+
+/* No builder makes a tree deeper than this (root at depth 0), so traversal stacks are fixed:
+   below depth kMedianDepth the SAH builders split at the object median, which halves the count,
+   and LBVH's 30 code bits plus halving runs of equal codes stay under it too. */
+inline constexpr int kBvhMaxDepth = 64;
+inline constexpr int kMedianDepth = 32;
+
+struct BvhConfig {
+  /* Every node of at most this many primitives is a leaf, and no leaf holds more (1 to
+     kMaxLeafSize). Leaves are not ended earlier by the SAH's leaf cost: with quality.h's
+     constants (a box test and a sphere test cost 1 each) it splits nearly every pair, which
+     doubles the node count and traces slower here (30 MB instead of 12 MB of nodes at 10^6).
+     Eight by default: a packet (packet.h) tests a leaf's spheres a SIMD step each, so fewer,
+     fuller leaves trace faster (at 10^6, 31 ms against 36 ms with four), and Embree's cost model
+     charges a block of up to eight spheres once (bvh/wide/quality.h). */
+  uint32_t max_leaf_size = 8;
+  /* Centroid bins per axis of the binned SAH builder (8 to 32); the others ignore it. */
+  uint32_t bins = 16;
+
+  static constexpr uint32_t kMaxLeafSize = 16;
+  static constexpr uint32_t kMinBins = 8, kMaxBins = 32;
+};
+
+using BvhBuildFn = Bvh (*)(std::span<const Aabb> boxes, const BvhConfig& config);
+
+struct BvhBuilderInfo {
+  std::string_view name;
+  std::string_view description;
+  BvhBuildFn build;
+  /* The builder's working memory a primitive at its peak, beside its input and its Bvh: what a
+     memory estimate made before building must allow for. */
+  uint32_t scratch_bytes_per_prim;
+};
+
+/* sah_binned, sah_sweep, lbvh. */
+std::span<const BvhBuilderInfo> bvh_builders();
+/* The builder with this name, or nullptr. */
+const BvhBuilderInfo* find_bvh_builder(std::string_view name);
+
+/* One file each. At most 2^30 primitives (Node::kMaxPrims, as the homework tree). */
+Bvh build_sah_binned(std::span<const Aabb> boxes, const BvhConfig& config);
+Bvh build_sah_sweep(std::span<const Aabb> boxes, const BvhConfig& config);
+Bvh build_lbvh(std::span<const Aabb> boxes, const BvhConfig& config);
+
+}  // namespace bvhlab

@@ -1,0 +1,95 @@
+#include "bvhlab/bvh/bvh.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "bvhlab/testing/bvh_testing.h"
+#include "bvhlab/testing/testing.h"
+
+namespace bvhlab {
+namespace {
+
+class BvhBuilders : public testing::TestWithParam<uint32_t> {};
+
+INSTANTIATE_TEST_SUITE_P(SceneSizes, BvhBuilders,
+                         testing::Values(1, 2, 3, 7, 8, 9, 1000, 1023, 1025, 4096));
+
+TEST_P(BvhBuilders, EveryTreeIsValid) {
+  const Scene scene = make_uniform_scene(GetParam());
+  const std::vector<Aabb> boxes = test::sphere_boxes(scene.spheres);
+  for (const BvhBuilderInfo& b : bvh_builders()) {
+    for (const BvhConfig& config : test::test_configs()) {
+      const std::string what = std::string(b.name) + " leaf " +
+                               std::to_string(config.max_leaf_size) + " bins " +
+                               std::to_string(config.bins);
+      test::expect_valid(b.build(boxes, config), boxes, config, what);
+    }
+  }
+}
+
+TEST(BvhBuilders, RegistryNamesThem) {
+  ASSERT_EQ(bvh_builders().size(), 3u);
+  for (const char* name : {"sah_binned", "sah_sweep", "lbvh"})
+    EXPECT_NE(find_bvh_builder(name), nullptr) << name;
+  EXPECT_EQ(find_bvh_builder("homework"), nullptr);
+}
+
+TEST(BvhBuilders, SameInputSameTree) {
+  const std::vector<Aabb> boxes = test::sphere_boxes(make_uniform_scene(1000).spheres);
+  for (const BvhBuilderInfo& b : bvh_builders()) {
+    const Bvh x = b.build(boxes, {}), y = b.build(boxes, {});
+    ASSERT_EQ(x.prim_ids, y.prim_ids) << b.name;
+    ASSERT_EQ(x.nodes.size(), y.nodes.size()) << b.name;
+    for (std::size_t i = 0; i < x.nodes.size(); ++i)
+      ASSERT_TRUE(x.nodes[i].first == y.nodes[i].first && x.nodes[i].count == y.nodes[i].count)
+          << b.name;
+  }
+}
+
+// Equal boxes leave no centroid extent to bin or sort by: every builder must fall back to
+// median splits and still respect the leaf size and the depth bound.
+TEST(BvhBuilders, IdenticalBoxesStillSplit) {
+  const std::vector<Aabb> boxes(3000, Aabb{{0.5f, 0.5f, 0.5f}, {0.6f, 0.6f, 0.6f}});
+  for (const BvhBuilderInfo& b : bvh_builders())
+    for (const BvhConfig& config : test::test_configs())
+      test::expect_valid(b.build(boxes, config), boxes, config, std::string(b.name));
+}
+
+// Boxes in a long geometric progression drive SAH towards one primitive a level; the median
+// fallback below kMedianDepth must keep the tree within kBvhMaxDepth.
+TEST(BvhBuilders, DepthStaysBounded) {
+  std::vector<Aabb> boxes;
+  for (int i = 0; i < 2000; ++i) {
+    const float x = std::ldexp(1.0f, -(i % 120));
+    boxes.push_back({{x, 0, 0}, {x * 1.01f, 0.01f, 0.01f}});
+  }
+  for (const BvhBuilderInfo& b : bvh_builders())
+    test::expect_valid(b.build(boxes, {}), boxes, {}, std::string(b.name));
+}
+
+TEST(BvhBuilders, EmptyInputGivesEmptyTree) {
+  for (const BvhBuilderInfo& b : bvh_builders()) {
+    const Bvh bvh = b.build({}, {});
+    EXPECT_TRUE(bvh.nodes.empty() && bvh.prim_ids.empty()) << b.name;
+  }
+}
+
+// Every node of at most max_leaf_size primitives is a leaf: each leaf's parent has more.
+TEST(BvhBuilders, LeavesAreAsLargeAsAllowed) {
+  const std::vector<Aabb> boxes = test::sphere_boxes(make_uniform_scene(4096).spheres);
+  for (const BvhBuilderInfo& b : bvh_builders()) {
+    EXPECT_EQ(b.build(boxes, {1, 16}).nodes.size(), 2 * boxes.size() - 1) << b.name;
+    const Bvh bvh = b.build(boxes, {4, 16});
+    for (const BvhNode& n : bvh.nodes) {
+      if (n.is_leaf()) continue;
+      const BvhNode &l = bvh.nodes[n.first], &r = bvh.nodes[n.first + 1];
+      const auto size = [&](const BvhNode& c) { return c.is_leaf() ? c.count : 5u; };
+      ASSERT_GT(size(l) + size(r), 4u) << b.name;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace bvhlab

@@ -1,0 +1,40 @@
+#pragma once
+// The little parallelism bvhlab needs, with std::thread: loops split in contiguous chunks or
+// handed out an item at a time. Results never depend on the thread count.
+
+#include <algorithm>
+#include <atomic>
+#include <cstddef>
+#include <thread>
+#include <vector>
+
+namespace bvhlab {
+
+/* Calls fn(i) for i in [0, n), in `threads` contiguous chunks run concurrently. */
+template <class Fn>
+void parallel_for(std::size_t n, int threads, Fn&& fn) {
+  const std::size_t chunks = std::clamp<std::size_t>(std::size_t(std::max(threads, 1)), 1,
+                                                     std::max<std::size_t>(n / 4096, 1));
+  const auto run = [&](std::size_t c) {
+    for (std::size_t i = n * c / chunks, end = n * (c + 1) / chunks; i < end; ++i) fn(i);
+  };
+  std::vector<std::jthread> pool;
+  for (std::size_t c = 1; c < chunks; ++c) pool.emplace_back(run, c);
+  run(0);
+}
+
+/* Calls fn(i) for i in [0, n) on `threads` threads, each taking the next i when it is done with
+   one: for items of uneven cost, like the rows of an image. */
+template <class Fn>
+void parallel_for_each(std::size_t n, int threads, Fn&& fn) {
+  std::atomic<std::size_t> next{0};
+  const auto worker = [&] {
+    for (std::size_t i = next++; i < n; i = next++) fn(i);
+  };
+  std::vector<std::jthread> pool;
+  for (std::size_t t = 1; t < std::min(std::size_t(std::max(threads, 1)), n); ++t)
+    pool.emplace_back(worker);
+  worker();
+}
+
+}  // namespace bvhlab

@@ -10,6 +10,8 @@ FIXTURES = Path(__file__).resolve().parent / "fixtures"
 RESULTS = FIXTURES / "results"
 QUICK = RESULTS / "vm" / "quick"
 TINY = FIXTURES / "tiny"
+# The experiment files cut to what the trimmed fixtures hold (make_fixtures.py writes them).
+EXPERIMENTS = FIXTURES / "experiments"
 
 
 @pytest.fixture

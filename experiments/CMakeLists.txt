@@ -1,11 +1,34 @@
 # One Google Benchmark binary per experiment: experiments/NAME.cpp -> bin/bench_NAME, declared
-# (what to run, with which arguments and repetitions) by experiments/NAME.json.
+# (what to run, with which arguments and repetitions) by experiments/NAME.json. Without Embree
+# (BVHLAB_WITH_EMBREE=OFF) bench_embree is not built, and bin/bvhlab_build.json says why, for
+# the runner to skip its experiment.
 file(GLOB EXPERIMENT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+set(skipped "")
 foreach(source ${EXPERIMENT_SOURCES})
   get_filename_component(name ${source} NAME_WE)
+  if(name STREQUAL "embree" AND NOT BVHLAB_WITH_EMBREE)
+    string(APPEND skipped "\"bench_${name}\": \"Embree was not built (configured with -DBVHLAB_WITH_EMBREE=OFF)\"")
+    continue()
+  endif()
   add_executable(bench_${name} ${source})
   target_link_libraries(bench_${name} PRIVATE bvhlab_bench)
+  bvhlab_own_target(bench_${name})
+  set(last_experiment bench_${name})
 endforeach()
 if(TARGET bench_embree)
   target_link_libraries(bench_embree PRIVATE bvhlab_embree)
 endif()
+if(BVHLAB_WITH_EMBREE)
+  set(with_embree true)
+else()
+  set(with_embree false)
+endif()
+file(WRITE ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/bvhlab_build.json
+  "{\"with_embree\": ${with_embree}, \"skipped_binaries\": {${skipped}}}\n")
+
+# The flags the results record are the flags the compiler got.
+add_test(NAME recorded_compiler_flags
+  COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:${last_experiment}>
+          -DCOMPILE_COMMANDS=${PROJECT_BINARY_DIR}/compile_commands.json
+          -DSOURCE=${PROJECT_SOURCE_DIR}/cpp/bench/context.cpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/check_recorded_flags.cmake)

@@ -1,5 +1,5 @@
-// Intel Embree 3 as the baseline (issue 5, item 4): its build (one thread) and its traces, single
-// rays (rtcIntersect1) and 16-ray packets (rtcIntersect16 over 4x4 tiles), beside bvhlab's
+// Intel Embree 3 as the baseline: its build (one thread) and its traces, every registered one
+// (single rays by rtcIntersect1, 16-ray packets by rtcIntersect16 over 4x4 tiles), beside bvhlab's
 // homework build and its recursive and near-child-first traversals, and beside bvhlab's explicit
 // BVHs (their builds, and their traces by 4x4 packets with the fastest kernel this CPU has), on
 // the same scene and rays, in one run. Embree's image is checked first: the reference checksum up
@@ -13,7 +13,6 @@
 
 #include "bench/harness.h"
 #include "bench/timed.h"
-#include "bvhlab/bvh/packet/traverse.h"
 #include "bvhlab/bvh/wide/quality.h"
 #include "bvhlab/homework/quality.h"
 #include "embree/embree_spheres.h"
@@ -74,13 +73,6 @@ void time_embree_build(benchmark::State& state, const embree::Device& device,
   state.counters["n"] = double(spheres.size());
 }
 
-template <class TraceFn>
-void time_embree_trace(benchmark::State& state, TraceFn trace) {
-  const Camera camera;
-  time_frames(state, camera, trace);
-  state.counters["rays"] = double(camera.width) * camera.height;
-}
-
 std::string count(uint64_t n) {
   return std::to_string(n);
 }
@@ -94,10 +86,12 @@ void register_all(ExperimentArgs& args) {
   // Builds are timed only up to this N: the goals compare builds at 10^6, and single-thread
   // builds at 10^7 take seconds each (homework_table times the homework's there).
   const uint64_t builds_up_to = args.integers("builds_up_to", {UINT64_MAX})[0];
-  const auto traversals = args.words("traversals", {"recursive", "ordered_axis"});
+  const auto traversals = args.words("traversals", registered_traversals(TreeKind::homework));
   // Explicit BVHs (default configuration), each built and traced up to builds_up_to; above it
   // only the first is, for its trace (a sweep-SAH build at 10^7 takes a quarter of a minute).
-  const auto bvh_names = args.words("bvh_builders", {"sah_binned", "sah_sweep"});
+  std::vector<std::string> every_bvh_builder;
+  for (const BvhBuilderInfo& b : bvh_builders()) every_bvh_builder.emplace_back(b.name);
+  const auto bvh_names = args.words("bvh_builders", every_bvh_builder);
   args.reject_unused();
   std::vector<Quality> qualities;
   for (const std::string& word : quality_words) {
@@ -107,11 +101,13 @@ void register_all(ExperimentArgs& args) {
       usage_error(e.what());
     }
   }
-  for (const std::string& name : traversals) traversal_named(name);
+  supported_traversals(traversals, TreeKind::homework);  // known names of the homework tree only
   std::vector<const BvhBuilderInfo*> bvh_builders;
   for (const std::string& name : bvh_names) bvh_builders.push_back(&bvh_builder_named(name));
   const BuilderInfo& homework = builder_named("homework");
-  const PacketTraversal& packets = fastest_packet_traversal();
+  const Traversal& packets = fastest_traversal(TreeKind::bvh);
+  const std::vector<const Traversal*> embree_traversals =
+      supported_traversals(registered_traversals(TreeKind::embree), TreeKind::embree);
 
   // One thread for every Embree measurement; the verbose device's builds are never timed.
   static const embree::Device timed_device(embree::Config{Quality::medium, 1, false});
@@ -142,7 +138,7 @@ void register_all(ExperimentArgs& args) {
                                             {"slab", "williams"},
                                             {"n", count(n)}}),
                     [p, &traversal, counters, sah](benchmark::State& state) {
-                      time_trace(state, *p, traversal);
+                      time_trace(state, p->view(), traversal);
                       set_counters(state, counters);
                       state.counters["sah"] = sah;
                       state.counters["agreement"] = 1.0;
@@ -157,7 +153,7 @@ void register_all(ExperimentArgs& args) {
       auto v = std::make_shared<PreparedBvh>(prepare_bvh(n, builder));
       const std::string name(builder.name);
       require_reference_image(name + "/" + std::string(packets.name), n,
-                              trace_frame_packets(v->view(), Camera{}, packets));
+                              trace_frame(v->view(), Camera{}, packets));
       // Its SAH in Embree's cost model (bvh/wide/quality.h), beside Embree's own embree_sah.
       const double sah = embree_scale_sah(collapse_to_wide(v->bvh));
       if (n <= builds_up_to)
@@ -173,7 +169,7 @@ void register_all(ExperimentArgs& args) {
                                             {"slab", "williams"},
                                             {"n", count(n)}}),
                     [v, &packets](benchmark::State& state) {
-                      time_trace(state, *v, packets);
+                      time_trace(state, v->view(), packets);
                       state.counters["agreement"] = 1.0;
                     })
           ->Unit(benchmark::kMillisecond);
@@ -190,33 +186,35 @@ void register_all(ExperimentArgs& args) {
         std::exit(3);
       }
       const embree::TreeStats stats = *e->stats();
-      const double packets =
-          require_agreement(builder + "/rtcIntersect16", n, e->trace_frame_packets(Camera{}), ours);
+      const TreeView tree(static_cast<const EmbreeSpheres*>(e.get()));
+      // The build's agreement is its first (fastest) traversal's, the only one checked for the
+      // qualities after the first, which build the same tree.
+      const auto agreement_of = [&](const Traversal& t) {
+        return require_agreement(builder + "/" + std::string(t.name), n,
+                                 trace_frame(tree, Camera{}, t), ours);
+      };
+      const double first = agreement_of(*embree_traversals.front());
       if (n <= builds_up_to)
         add_benchmark(bench_name("BM_Build", {{"builder", builder}, {"n", count(n)}}),
-                      [&scene, quality, stats, packets](benchmark::State& state) {
+                      [&scene, quality, stats, first](benchmark::State& state) {
                         time_embree_build(state, timed_device, scene.spheres, quality);
-                        set_embree_counters(state, stats, packets);
+                        set_embree_counters(state, stats, first);
                       })
             ->UseManualTime()
             ->Unit(benchmark::kMillisecond);
       if (q > 0) continue;  // the same tree: its traces are the first quality's
-      const double single =
-          require_agreement(builder + "/rtcIntersect1", n, e->trace_frame(Camera{}), ours);
-      const auto trace_name = [&](std::string_view traversal) {
-        return bench_name("BM_Trace", {{"builder", builder},
-                                       {"traversal", std::string(traversal)},
-                                       {"slab", "embree"},
-                                       {"n", count(n)}});
-      };
-      add_benchmark(trace_name("rtcIntersect1"), [e, stats, single](benchmark::State& state) {
-        time_embree_trace(state, [&](const Camera& c) { return e->trace_frame(c); });
-        set_embree_counters(state, stats, single);
-      })->Unit(benchmark::kMillisecond);
-      add_benchmark(trace_name("rtcIntersect16"), [e, stats, packets](benchmark::State& state) {
-        time_embree_trace(state, [&](const Camera& c) { return e->trace_frame_packets(c); });
-        set_embree_counters(state, stats, packets);
-      })->Unit(benchmark::kMillisecond);
+      for (const Traversal* t : embree_traversals) {
+        const double share = t == embree_traversals.front() ? first : agreement_of(*t);
+        add_benchmark(bench_name("BM_Trace", {{"builder", builder},
+                                              {"traversal", std::string(t->name)},
+                                              {"slab", "embree"},
+                                              {"n", count(n)}}),
+                      [e, tree, t, stats, share](benchmark::State& state) {
+                        time_trace(state, tree, *t);
+                        set_embree_counters(state, stats, share);
+                      })
+            ->Unit(benchmark::kMillisecond);
+      }
     }
   }
 }

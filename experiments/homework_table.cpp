@@ -44,7 +44,7 @@ void register_all(ExperimentArgs& args) {
                                           {"slab", "williams"},
                                           {"n", std::to_string(n)}}),
                   [prepared, &traversal, counters](benchmark::State& state) {
-                    time_trace(state, *prepared, traversal);
+                    time_trace(state, prepared->view(), traversal);
                     set_counters(state, counters);
                   })
         ->Unit(benchmark::kMillisecond);

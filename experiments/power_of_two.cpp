@@ -27,7 +27,7 @@ void register_all(ExperimentArgs& args) {
                                           {"slab", "williams"},
                                           {"n", std::to_string(n)}}),
                   [p, &traversal, counters, q](benchmark::State& state) {
-                    time_trace(state, *p, traversal);
+                    time_trace(state, p->view(), traversal);
                     set_counters(state, counters);
                     state.counters["sah_cost"] = q.sah_cost;
                     state.counters["area_weighted_aspect"] = q.area_weighted_aspect;

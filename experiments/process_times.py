@@ -1,37 +1,101 @@
 """Whole-process times of bvhlab-render under /usr/bin/time, as the homework measured its table
-("times as reported by the standard UNIX time command"), beside the in-process ones."""
+("times as reported by the standard UNIX time command"), beside the in-process ones.
+
+The results are Google Benchmark JSON, so Google Benchmark's tools read them
+(`/usr/share/benchmark/compare.py benchmarks A.json B.json`): a context with the keys a benchmark
+binary writes, and one `BM_Process/n:N` benchmark per N with every repetition: real_time the
+wall time, cpu_time user + system, and counters for the peak memory, user and system time
+and the tool's own numeric fields (build and trace seconds, checksum, ...).
+"""
 from __future__ import annotations
 
 import datetime
 import json
+import os
 import random
 import socket
 import subprocess
 import tempfile
+from collections.abc import Callable
 from pathlib import Path
 
 from spec import Experiment, ExperimentError
 
 TIME_FORMAT = "%e %U %S %M"  # wall, user and system seconds, peak resident kB
+FAMILY = "BM_Process"
+SCHEMA = "1"
+# The tool's output fields that are settings of the run, not measurements: into the context.
+SETTINGS = ("scene", "seed", "width", "height", "builder", "cutoff", "cutoff_from", "traversal",
+            "slab", "threads")
+
+def _git(repo: Path, *args: str) -> str:
+    out = subprocess.run(["git", "-C", str(repo), *args], capture_output=True, text=True)
+    return out.stdout.strip() if out.returncode == 0 else ""
 
 
-def _context(exp: Experiment, profile: str, repo: Path) -> dict:
-    def git(*args: str) -> str:
-        out = subprocess.run(["git", "-C", str(repo), *args], capture_output=True, text=True)
-        return out.stdout.strip() if out.returncode == 0 else ""
+def _commit(repo: Path) -> str:
+    sha = _git(repo, "rev-parse", "HEAD") or "unknown"
+    dirty = _git(repo, "status", "--porcelain", "--untracked-files=no", "--", ".", ":!results", ":!reports")
+    return sha + ("-dirty" if dirty else "")
 
-    sha = git("rev-parse", "HEAD") or "unknown"
-    dirty = git("status", "--porcelain", "--untracked-files=no", "--", ".", ":!results", ":!reports")
-    cpu = next((line.split(":", 1)[1].strip() for line in Path("/proc/cpuinfo").read_text().splitlines()
-                if line.startswith("model name")), "unknown")
+
+def _cpuinfo(key: str) -> str:
+    for line in Path("/proc/cpuinfo").read_text().splitlines():
+        if line.startswith(key):
+            return line.split(":", 1)[1].strip()
+    return ""
+
+
+def _caches() -> list[dict]:
+    """As Google Benchmark reads them from sysfs (empty where the machine has none)."""
+    out = []
+    for index in sorted(Path("/sys/devices/system/cpu/cpu0/cache").glob("index*")):
+        def read(name: str) -> str:
+            return (index / name).read_text().strip()
+        size = read("size")
+        scale = {"K": 1024, "M": 1024 ** 2}.get(size[-1:], 1)
+        sharing = sum(len(range(int(a), int(b or a) + 1)) for a, _, b in
+                      (part.partition("-") for part in read("shared_cpu_list").split(",")))
+        out.append({"type": read("type"), "level": int(read("level")),
+                    "size": int(size.rstrip("KM")) * scale, "num_sharing": sharing})
+    return out
+
+
+def registries(listed: dict) -> dict[str, str]:
+    """The registry keys a benchmark binary writes, as `bvhlab-render --list` states them."""
+    found = listed.get("registries")
+    if not isinstance(found, dict) or not all(isinstance(v, str) for v in found.values()):
+        raise ExperimentError("bvhlab-render --list states no registries")
+    return dict(found)
+
+
+def _tool_json(binary: Path, *args: str) -> dict:
+    proc = subprocess.run([str(binary), *args], capture_output=True, text=True)
+    if proc.returncode != 0:
+        raise ExperimentError(f"{binary.name} {' '.join(args)} failed: {proc.stderr.strip()}")
+    return json.loads(proc.stdout)
+
+
+def context(exp: Experiment, profile: str, binary: Path, repo: Path, listed: dict,
+            tool: dict) -> dict:
+    """The keys a Google Benchmark binary writes, bvhlab's, and the tool's settings."""
     return {
+        "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+        "host_name": socket.gethostname(),
+        "executable": str(binary),
+        "num_cpus": os.cpu_count() or 1,
+        "mhz_per_cpu": int(float(_cpuinfo("cpu MHz") or 0)),
+        "caches": _caches(),
+        "load_avg": list(os.getloadavg()),
+        "library_build_type": "none (not a Google Benchmark binary)",
         "bvhlab_experiment": exp.name,
         "bvhlab_profile": profile,
-        "git_commit": sha + ("-dirty" if dirty else ""),
-        "cpu_model": cpu,
-        "host_name": socket.gethostname(),
-        "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+        "bvhlab_schema": SCHEMA,
+        "git_commit": _commit(repo),
+        "cpu_model": _cpuinfo("model name") or "unknown",
         "command": f"/usr/bin/time -f '{TIME_FORMAT}' {exp.binary} --spheres N --no-counts --out render.png",
+        **registries(listed),
+        **{f"render_{k}": str(tool[k]) for k in SETTINGS if k in tool},
     }
 
 
@@ -47,25 +111,48 @@ def _one_run(binary: Path, n: int) -> dict:
         wall, user, sys_, rss = timing.read().split()[-4:]
     tool = json.loads(proc.stdout)
     return {"n": n, "wall_seconds": float(wall), "user_seconds": float(user),
-            "sys_seconds": float(sys_), "max_rss_kb": int(rss),
-            "build_seconds": tool["build_seconds"], "trace_seconds": tool["trace_seconds"],
-            "checksum": tool["checksum"]}
+            "sys_seconds": float(sys_), "max_rss_kb": int(rss), "tool": tool}
 
 
-def measure(exp: Experiment, profile: str, binary: Path, out: Path) -> None:
-    """Runs every N `repetitions` times in a shuffled (seeded) order and writes the JSON to out."""
+def benchmark(run: dict, index: int, repetitions: int) -> dict:
+    """One repetition as Google Benchmark writes it; counters after the standard keys."""
+    name = f"{FAMILY}/n:{run['n']}"
+    counters = {"max_rss_kb": run["max_rss_kb"], "user_seconds": run["user_seconds"],
+                "sys_seconds": run["sys_seconds"]}
+    counters.update({k: v for k, v in run["tool"].items()
+                     if k not in SETTINGS and k != "spheres" and isinstance(v, (int, float))
+                     and not isinstance(v, bool)})
+    return {"name": name, "family_index": 0, "per_family_instance_index": index,
+            "run_name": name, "run_type": "iteration", "repetitions": repetitions,
+            "repetition_index": run["repetition"], "threads": 1, "iterations": 1,
+            "real_time": run["wall_seconds"], "cpu_time": run["user_seconds"] + run["sys_seconds"],
+            "time_unit": "s", **counters}
+
+
+def results(ctx: dict, runs: list[dict], sizes: list[int], repetitions: int) -> dict:
+    ordered = sorted(runs, key=lambda r: (sizes.index(r["n"]), r["repetition"]))
+    return {"context": ctx,
+            "benchmarks": [benchmark(r, sizes.index(r["n"]), repetitions) for r in ordered]}
+
+
+def measure(exp: Experiment, profile: str, binary: Path, out: Path,
+            report: Callable[[str], None] = print) -> None:
+    """Runs every N `repetitions` times in a shuffled (seeded) order and writes the JSON to out.
+    Progress goes to `report` in the benchmark binaries' words (experiments/progress.py), so the
+    runner counts these runs as it counts repetitions."""
     p = exp.profiles[profile]
     sizes = [int(n) for n in p.args.get("spheres", [])]
     if not sizes:
         raise ExperimentError(f"experiments/{exp.name}.json: profiles.{profile}: missing field 'args.spheres'")
+    listed = _tool_json(binary, "--list")
     order = [(rep, n) for rep in range(p.repetitions) for n in sizes]
     random.Random(12345).shuffle(order)
     runs = []
+    report(f"timing {len(sizes)} benchmarks x {p.repetitions} repetitions")
     for k, (rep, n) in enumerate(order, 1):
         run = _one_run(binary, n) | {"repetition": rep}
         runs.append(run)
-        print(f"  [{k}/{len(order)}] N={n}  wall {run['wall_seconds']:.2f} s", flush=True)
-    result = {"bvhlab_schema": "1", "kind": "process_times",
-              "context": _context(exp, profile, Path(__file__).resolve().parent.parent),
-              "runs": sorted(runs, key=lambda r: (r["n"], r["repetition"]))}
-    out.write_text(json.dumps(result, indent=1) + "\n")
+        finished = sum(1 for m in sizes if sum(r["n"] == m for r in runs) == p.repetitions)
+        report(f"[{k}/{len(order)} repetitions, {finished}/{len(sizes)} benchmarks done]")
+    ctx = context(exp, profile, binary, Path(__file__).resolve().parent.parent, listed, runs[0]["tool"])
+    out.write_text(json.dumps(results(ctx, runs, sizes, p.repetitions), indent=1) + "\n")

@@ -1,5 +1,6 @@
-"""The quick profile's results files, as `make test` just wrote them: complete, with their
-context, names that parse into columns, and every repetition kept."""
+"""Results files: the quick profile's, as `make test` just wrote them (complete, with their
+context, names that parse into columns, and every repetition kept), and the committed ones,
+which the runner would accept and Google Benchmark's compare.py reads."""
 from __future__ import annotations
 
 import json
@@ -14,9 +15,11 @@ import pytest
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
+from results_check import check_results  # noqa: E402
 from spec import load_experiment  # noqa: E402
 
 RESULTS = os.environ.get("BVHLAB_QUICK_RESULTS")
+COMMITTED = HERE.parent / "results" / "vm"
 EXPERIMENTS = [load_experiment(p) for p in sorted(HERE.glob("*.json"))]
 CONTEXT_KEYS = {"bvhlab_experiment", "bvhlab_profile", "bvhlab_schema", "bvhlab_version",
                 "git_commit", "compiler", "build_type", "cxx_flags", "cpu_model", "seed",
@@ -24,7 +27,8 @@ CONTEXT_KEYS = {"bvhlab_experiment", "bvhlab_profile", "bvhlab_schema", "bvhlab_
 FIELD = re.compile(r"^[a-z_]+:[A-Za-z0-9_.]+$")
 COMPARE = Path("/usr/share/benchmark/compare.py")
 
-pytestmark = pytest.mark.skipif(not RESULTS, reason="set BVHLAB_QUICK_RESULTS (make test does)")
+quick_results = pytest.mark.skipif(not RESULTS, reason="set BVHLAB_QUICK_RESULTS (make test does)")
+needs_compare = pytest.mark.skipif(not COMPARE.is_file(), reason="needs libbenchmark-tools")
 
 
 def results_of(exp) -> dict:
@@ -33,6 +37,7 @@ def results_of(exp) -> dict:
     return json.loads(path.read_text())
 
 
+@quick_results
 @pytest.mark.parametrize("exp", [e for e in EXPERIMENTS if e.kind == "benchmark"], ids=lambda e: e.name)
 def test_benchmark_results_follow_the_schema(exp) -> None:
     data = results_of(exp)
@@ -58,16 +63,21 @@ def test_benchmark_results_follow_the_schema(exp) -> None:
     assert medians == set(per_name)
 
 
+SECONDS = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
+
+
+@quick_results
 def test_process_times_follow_the_schema() -> None:
     exp = next(e for e in EXPERIMENTS if e.kind == "process")
-    data = results_of(exp)
-    assert data["kind"] == "process_times" and data["bvhlab_schema"] == "1"
-    sizes = exp.profiles["quick"].args["spheres"]
-    assert Counter(r["n"] for r in data["runs"]) == {n: exp.profiles["quick"].repetitions for n in sizes}
-    assert all(r["wall_seconds"] >= r["build_seconds"] + r["trace_seconds"] for r in data["runs"])
+    check_results(Path(RESULTS) / exp.output, exp, "quick")
+    runs = [b for b in results_of(exp)["benchmarks"] if b["run_type"] == "iteration"]
+    for b in runs:
+        wall = b["real_time"] * SECONDS[b["time_unit"]]
+        assert wall >= b.get("build_seconds", 0) + b.get("trace_seconds", 0), b["name"]
 
 
-@pytest.mark.skipif(not COMPARE.is_file(), reason="needs libbenchmark-tools")
+@quick_results
+@needs_compare
 def test_google_benchmark_compare_reads_our_json(tmp_path: Path) -> None:
     """compare.py's U-test on two cutoffs in one file, and on two runs of one experiment."""
     path = Path(RESULTS) / "insertion_cutoff.json"
@@ -84,3 +94,25 @@ def test_google_benchmark_compare_reads_our_json(tmp_path: Path) -> None:
                          capture_output=True, text=True)
     assert out.returncode == 0, out.stderr
     assert "OVERALL_GEOMEAN" in out.stdout
+
+
+def old_process_times_schema(path: Path) -> bool:
+    return json.loads(path.read_text()).get("kind") == "process_times"
+
+
+@needs_compare
+@pytest.mark.parametrize("exp", EXPERIMENTS, ids=lambda e: e.name)
+def test_committed_results_are_accepted_and_open_in_compare(exp) -> None:
+    path = COMMITTED / exp.output
+    if exp.kind == "process" and old_process_times_schema(path):
+        pytest.skip(f"{path} is in its own old schema, not Google Benchmark's, until measured again")
+    check_results(path, exp, "full")
+    out = subprocess.run(["/usr/bin/python3", str(COMPARE), "benchmarks", str(path), str(path)],
+                         capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    assert "OVERALL_GEOMEAN" in out.stdout
+
+
+def test_every_committed_file_is_an_experiments_results_or_the_tuned_setting() -> None:
+    outputs = {e.output for e in EXPERIMENTS} | {"tuned.json"}
+    assert {p.name for p in COMMITTED.glob("*.json")} <= outputs

@@ -1,17 +1,17 @@
 // The homework's last paragraph: "for more 'realistic' ray-tracing problems, a good structure
 // (that is, better than the one I used) could certainly pay off many times over." On each scene
 // family (uniform, and the clustered, mixed-radii and ground scenes where median splits are
-// known to struggle), the homework tree against SAH and LBVH trees traced by 4x4 ray packets
-// (bvhlab's fastest): the cold build of everything a trace needs, and the trace of one image.
-// The analysis turns the two into break-even: how many images (samples per pixel) pay for the
-// better build.
+// known to struggle), the homework tree (its fastest traversal) against SAH and LBVH trees traced
+// by 4x4 ray packets (bvhlab's fastest): the cold build of everything a trace needs, and the trace
+// of one image. The analysis turns the two into break-even: how many images (samples per pixel) pay
+// for the better build.
 
 #include <memory>
 
 #include "bench/harness.h"
 #include "bench/timed.h"
 #include "bvhlab/bvh/bvh.h"
-#include "bvhlab/bvh/packet/traverse.h"
+#include "bvhlab/scene/scene_family.h"
 
 namespace bvhlab::bench {
 namespace {
@@ -29,8 +29,9 @@ std::string fields_name(std::string_view base, const std::string& builder,
 
 void add_homework(uint64_t n, const std::string& family) {
   auto p = std::make_shared<Prepared>(prepare(n, "homework", {}, family));
-  const Traversal& traversal = traversal_named("ordered_axis");
-  require_reference_image("homework/ordered_axis", n, trace_frame(p->view(), Camera{}, traversal),
+  const Traversal& traversal = fastest_traversal(TreeKind::homework);
+  const std::string name(traversal.name);
+  require_reference_image("homework/" + name, n, trace_frame(p->view(), Camera{}, traversal),
                           family);
   add_benchmark(fields_name("BM_Build", "homework", "", family, n),
                 [n, family](benchmark::State& state) {
@@ -38,17 +39,18 @@ void add_homework(uint64_t n, const std::string& family) {
                 })
       ->UseManualTime()
       ->Unit(benchmark::kMillisecond);
-  add_benchmark(fields_name("BM_Trace", "homework", "ordered_axis", family, n),
-                [p, &traversal](benchmark::State& state) { time_trace(state, *p, traversal); })
-      ->Unit(benchmark::kMillisecond);
+  add_benchmark(fields_name("BM_Trace", "homework", name, family, n), [p, &traversal](
+                                                                          benchmark::State& state) {
+    time_trace(state, p->view(), traversal);
+  })->Unit(benchmark::kMillisecond);
 }
 
 void add_bvh(uint64_t n, const std::string& family, const BvhBuilderInfo& builder) {
   const std::string name(builder.name);
-  const PacketTraversal& packets = fastest_packet_traversal();
+  const Traversal& packets = fastest_traversal(TreeKind::bvh);
   auto p = std::make_shared<PreparedBvh>(prepare_bvh(n, builder, {}, family));
   require_reference_image(name + "/" + std::string(packets.name), n,
-                          trace_frame_packets(p->view(), Camera{}, packets), family);
+                          trace_frame(p->view(), Camera{}, packets), family);
   add_benchmark(
       fields_name("BM_Build", name, "", family, n),
       [n, family, &builder](benchmark::State& state) {
@@ -61,14 +63,17 @@ void add_bvh(uint64_t n, const std::string& family, const BvhBuilderInfo& builde
       ->UseManualTime()
       ->Unit(benchmark::kMillisecond);
   add_benchmark(fields_name("BM_Trace", name, std::string(packets.name), family, n),
-                [p, &packets](benchmark::State& state) { time_trace(state, *p, packets); })
+                [p, &packets](benchmark::State& state) { time_trace(state, p->view(), packets); })
       ->Unit(benchmark::kMillisecond);
 }
 
 void register_all(ExperimentArgs& args) {
   const auto sizes = args.integers("spheres", {1000000}, 1, Node::kMaxPrims - 1);
-  const auto families = args.words("scenes", {"uniform", "clustered", "mixed_radii", "ground"});
-  const auto names = args.words("builders", {"sah_binned", "lbvh"});
+  std::vector<std::string> every_family, every_builder;  // the registries' names
+  for (const SceneFamily& f : scene_families()) every_family.emplace_back(f.name);
+  for (const BvhBuilderInfo& b : bvh_builders()) every_builder.emplace_back(b.name);
+  const auto families = args.words("scenes", every_family);
+  const auto names = args.words("builders", every_builder);
   args.reject_unused();
   std::vector<const BvhBuilderInfo*> builders;
   for (const std::string& name : names) {

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <tuple>
+#include <vector>
 
 #include "bench/harness.h"
 #include "bench/timed.h"
@@ -85,7 +86,7 @@ void register_slab(const std::vector<uint64_t>& rates, const std::vector<uint64_
                                           {"slab", name},
                                           {"n", std::to_string(n)}}),
                   [p, &traversal, counters](benchmark::State& state) {
-                    time_trace(state, *p, traversal);
+                    time_trace(state, p->view(), traversal);
                     set_counters(state, counters);
                   })
         ->Unit(benchmark::kMillisecond);
@@ -95,12 +96,14 @@ void register_slab(const std::vector<uint64_t>& rates, const std::vector<uint64_
 void register_all(ExperimentArgs& args) {
   const auto rates = args.integers("hit_rates", {10, 50, 90}, 0, 100);
   const auto sizes = args.integers("spheres", {10000, 1000000}, 1, Node::kMaxPrims - 1);
-  const auto only = args.words("slabs", {"smits", "williams", "minmax", "minmax_robust", "simd"});
+  std::vector<std::string> every;  // slab.h's Slabs, as the registry lists them
+  for (const std::string_view name : slab_names()) every.emplace_back(name);
+  const auto only = args.words("slabs", every);
   args.reject_unused();
   for (const std::string& name : only) traversal_named("recursive", name);  // known names only
   progress("checking every box test on the batches and the images");
   std::apply([&](auto... slab) { (register_slab<decltype(slab)>(rates, sizes, only), ...); },
-             std::tuple<SlabSmits, SlabWilliams, SlabMinMax, SlabMinMaxRobust, SlabSimd>{});
+             Slabs{});
 }
 
 }  // namespace

@@ -14,7 +14,12 @@ MIN_REPETITIONS = {"full": 9, "quick": 3}
 
 
 class ExperimentError(Exception):
-    """A problem with an experiment file or run, said in one line."""
+    """A problem with an experiment file or run, said in one line; `exit_status` is the runner's
+    (2, bad input, unless a binary's own status says more: 3 is a failed verification)."""
+
+    def __init__(self, message: str, exit_status: int = 2) -> None:
+        super().__init__(message)
+        self.exit_status = exit_status
 
 
 @dataclass(frozen=True)

@@ -4,6 +4,7 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -17,7 +18,9 @@ GOOD = json.loads((HERE / "homework_table.json").read_text())
 
 
 def run_py(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run(["/usr/bin/python3", str(HERE / "run.py"), *args],
+    """run.py with a lock of its own, so a test never waits for a measurement on this machine."""
+    lock = Path(tempfile.gettempdir()) / "bvhlab-spec-test.lock"
+    return subprocess.run(["/usr/bin/python3", str(HERE / "run.py"), *args, "--lock", str(lock)],
                           capture_output=True, text=True)
 
 
@@ -94,6 +97,6 @@ def test_a_failing_run_keeps_the_previous_results(tmp_path: Path) -> None:
     (results / "homework_table.json").write_text('{"previous": true}')
     path = write(tmp_path, broken(binary="bench_fails"))
     result = run_py(str(path), "--profile", "quick", "--bin", str(tmp_path), "--results", str(results))
-    assert result.returncode == 2 and "failed with exit status 3" in result.stderr
+    assert result.returncode == 3 and "failed with exit status 3" in result.stderr
     assert json.loads((results / "homework_table.json").read_text()) == {"previous": True}
     assert [p.name for p in results.iterdir()] == ["homework_table.json"]

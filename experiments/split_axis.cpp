@@ -45,7 +45,7 @@ void register_all(ExperimentArgs& args) {
                                             {"slab", "williams"},
                                             {"n", std::to_string(n)}}),
                     [p, &traversal, set_all](benchmark::State& state) {
-                      time_trace(state, *p, traversal);
+                      time_trace(state, p->view(), traversal);
                       set_all(state);
                     })
           ->Unit(benchmark::kMillisecond);

@@ -6,7 +6,6 @@
 
 #include "bench/harness.h"
 #include "bench/timed.h"
-#include "bvhlab/bvh/packet/traverse.h"
 
 namespace bvhlab::bench {
 namespace {
@@ -14,10 +13,11 @@ namespace {
 void register_all(ExperimentArgs& args) {
   const auto sizes = args.integers("spheres", {1000000, 10000000}, 1, Node::kMaxPrims - 1);
   const auto counts = args.integers("threads", {1, 2}, 1, 256);
-  const auto names = args.words("traversals", {"recursive", "ordered_axis"});
+  const auto names = args.words("traversals", registered_traversals(TreeKind::homework));
   args.reject_unused();
+  supported_traversals(names, TreeKind::homework);  // known names of the homework tree only
   const BuilderInfo& builder = builder_named("homework");
-  const PacketTraversal& packets = fastest_packet_traversal();
+  const Traversal& packets = fastest_traversal(TreeKind::bvh);
   for (const uint64_t n : sizes) {
     progress("N = " + std::to_string(n) + ": the tree and image for every thread count");
     auto one = std::make_shared<Prepared>(prepare(n, "homework"));
@@ -48,7 +48,7 @@ void register_all(ExperimentArgs& args) {
                                               {"threads", std::to_string(t)},
                                               {"n", std::to_string(n)}}),
                       [one, &traversal, threads](benchmark::State& state) {
-                        time_trace(state, *one, traversal, threads);
+                        time_trace(state, one->view(), traversal, threads);
                       })
             ->UseRealTime()
             ->Unit(benchmark::kMillisecond);
@@ -56,14 +56,14 @@ void register_all(ExperimentArgs& args) {
       const std::string packet_name(packets.name);
       require_reference_image(
           "sah_binned/" + packet_name + " on " + std::to_string(threads) + " threads", n,
-          trace_frame_packets(sah->view(), Camera{}, packets, threads));
+          trace_frame(sah->view(), Camera{}, packets, threads));
       add_benchmark(bench_name("BM_Trace", {{"builder", "sah_binned"},
                                             {"traversal", packet_name},
                                             {"slab", "williams"},
                                             {"threads", std::to_string(t)},
                                             {"n", std::to_string(n)}}),
                     [sah, &packets, threads](benchmark::State& state) {
-                      time_trace(state, *sah, packets, threads);
+                      time_trace(state, sah->view(), packets, threads);
                     })
           ->UseRealTime()
           ->Unit(benchmark::kMillisecond);

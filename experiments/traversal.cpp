@@ -11,10 +11,9 @@ namespace {
 
 void register_all(ExperimentArgs& args) {
   const auto sizes = args.integers("spheres", {10000, 1000000, 10000000}, 1, Node::kMaxPrims - 1);
-  const auto names =
-      args.words("traversals", {"recursive", "stack", "ordered_axis", "ordered_entry"});
+  const auto names = args.words("traversals", registered_traversals(TreeKind::homework));
   args.reject_unused();
-  for (const std::string& name : names) traversal_named(name);
+  supported_traversals(names, TreeKind::homework);  // known names of the homework tree only
   for (const uint64_t n : sizes) {
     progress("N = " + std::to_string(n) + ": every traversal's image and counts");
     auto p = std::make_shared<Prepared>(prepare(n, "homework"));
@@ -27,7 +26,7 @@ void register_all(ExperimentArgs& args) {
                                             {"slab", "williams"},
                                             {"n", std::to_string(n)}}),
                     [p, &traversal, counters](benchmark::State& state) {
-                      time_trace(state, *p, traversal);
+                      time_trace(state, p->view(), traversal);
                       set_counters(state, counters);
                     })
           ->Unit(benchmark::kMillisecond);

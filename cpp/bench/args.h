@@ -1,10 +1,13 @@
 #pragma once
-// An experiment's own flags, "--name=a,b,c", read after Google Benchmark has taken its own.
+// An experiment binary's command line, through CLI11: -h/--help (which wins over everything
+// else on the line), --version, Google Benchmark's --benchmark_NAME=VALUE flags, and the
+// experiment's own, "--name a,b,c" or "--name=a,b,c", declared by the calls that read them.
 // A malformed or unknown flag ends the run with one line and exit status 2.
+
+#include <CLI/CLI.hpp>
 
 #include <cstdint>
 #include <map>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -12,6 +15,8 @@ namespace bvhlab::bench {
 
 class ExperimentArgs {
  public:
+  /* Prints the version and exits on --version (unless help is asked for too); lets Google
+     Benchmark take its flags; keeps the rest for the calls below. */
   ExperimentArgs(int argc, char** argv);
 
   /* The comma-separated whole numbers of --name, each in [lo, hi]; `fallback` if not given. */
@@ -19,12 +24,19 @@ class ExperimentArgs {
                                  uint64_t lo = 1, uint64_t hi = UINT64_MAX);
   /* The comma-separated words of --name; `fallback` if not given. */
   std::vector<std::string> words(const std::string& name, std::vector<std::string> fallback);
-  /* Fails on any flag that no call above asked for. */
-  void reject_unused() const;
+  /* With -h or --help, prints the help (every flag the calls above declared) and exits 0;
+     otherwise fails on any flag that no call above asked for. */
+  void reject_unused();
 
  private:
-  std::map<std::string, std::string> given_;
-  std::set<std::string> used_;
+  /* Declares --name and returns its text, "" if not given. */
+  const std::string& declare(const std::string& name, const std::string& help);
+  void parse();
+
+  CLI::App app_;
+  std::vector<std::string> args_;             // the program's name and the experiment's flags
+  std::map<std::string, std::string> given_;  // a map's nodes stay put: CLI11 writes into them
+  bool help_ = false;
 };
 
 /* Prints "bvhlab bench: <message>" and exits with status 2. */

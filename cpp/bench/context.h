@@ -13,6 +13,13 @@ void add_context(std::string_view experiment);
 /* The source tree's commit ("<sha>" or "<sha>-dirty"), or "unknown" where git cannot tell. */
 std::string git_commit();
 
+/* The compiler, "g++ <version>". */
+std::string compiler();
+
+/* The flags the compiler got for the experiments' code, as compile_commands.json has them but
+   for file names and definitions. */
+std::string compiler_flags();
+
 /* The "model name" of /proc/cpuinfo. */
 std::string cpu_model();
 

@@ -11,8 +11,6 @@ namespace bvhlab::bench {
 
 namespace {
 
-std::size_t registered = 0;
-
 /* --benchmark_repetitions=R from argv, before Google Benchmark consumes it; 1 if absent. */
 std::size_t repetitions_flag(int argc, char** argv) {
   constexpr std::string_view flag = "--benchmark_repetitions=";
@@ -31,19 +29,17 @@ void progress(const std::string& what) {
 
 benchmark::internal::Benchmark* add_benchmark(const std::string& name,
                                               std::function<void(benchmark::State&)> body) {
-  ++registered;
-  return benchmark::RegisterBenchmark(name.c_str(), std::move(body));
+  return benchmark::RegisterBenchmark(name.c_str(), counted(name, std::move(body)));
 }
 
 int run_experiment(int argc, char** argv, std::string_view experiment, RegisterFn register_all) {
   const std::size_t repetitions = repetitions_flag(argc, argv);
-  benchmark::Initialize(&argc, argv);
   ExperimentArgs args(argc, argv);
   add_context(experiment);
   std::fprintf(stderr, "%.*s: verifying every variant before timing\n", int(experiment.size()),
                experiment.data());
   register_all(args);
-  ProgressReporter reporter(registered * repetitions);
+  ProgressReporter reporter(repetitions);
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
   return 0;

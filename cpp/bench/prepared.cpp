@@ -108,6 +108,25 @@ const Traversal& traversal_named(std::string_view name, std::string_view slab) {
               "'");
 }
 
+std::vector<std::string> registered_traversals(TreeKind kind) {
+  std::vector<std::string> names;
+  for (const std::string_view name : traversal_names(kind)) names.emplace_back(name);
+  return names;
+}
+
+std::vector<const Traversal*> supported_traversals(const std::vector<std::string>& names,
+                                                   TreeKind kind) {
+  std::vector<const Traversal*> out;
+  for (const std::string& name : names) {
+    const Traversal& t = traversal_named(name);
+    if (t.tree != kind)
+      usage_error("traversal '" + name + "' is of the " + std::string(tree_kind_name(t.tree)) +
+                  " tree, not the " + std::string(tree_kind_name(kind)));
+    if (t.supported()) out.push_back(&t);
+  }
+  return out;
+}
+
 const BvhBuilderInfo& bvh_builder_named(std::string_view name) {
   if (const BvhBuilderInfo* b = find_bvh_builder(name)) return *b;
   usage_error("unknown builder '" + std::string(name) + "'");

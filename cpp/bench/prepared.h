@@ -5,12 +5,14 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "bvhlab/bvh/bvh.h"
 #include "bvhlab/bvh/traverse.h"
 #include "bvhlab/homework/build.h"
 #include "bvhlab/scene/scene.h"
 #include "bvhlab/trace/trace.h"
+#include "bvhlab/trace/traversals.h"
 
 namespace bvhlab::bench {
 
@@ -64,5 +66,13 @@ void require_reference_image(std::string_view variant, uint64_t n, const Frame& 
 const BuilderInfo& builder_named(std::string_view name);
 const Traversal& traversal_named(std::string_view name, std::string_view slab = kDefaultSlab);
 const BvhBuilderInfo& bvh_builder_named(std::string_view name);
+
+/* The traversals of one tree kind, each once, in registry order: what an experiment takes when
+   its file lists none. */
+std::vector<std::string> registered_traversals(TreeKind kind);
+/* The named traversals of one kind that this CPU runs, each once; a usage error for a name that
+   is unknown or of another tree kind. */
+std::vector<const Traversal*> supported_traversals(const std::vector<std::string>& names,
+                                                   TreeKind kind);
 
 }  // namespace bvhlab::bench

@@ -1,27 +1,89 @@
 #include "progress_reporter.h"
 
 #include <cstdio>
+#include <utility>
 
 namespace bvhlab::bench {
 
+void RepetitionCounter::add(const std::string& benchmark) { done_.emplace(benchmark, 0); }
+
+void RepetitionCounter::finish_running() {
+  const std::size_t done = ++done_[running_->benchmark];
+  ++repetitions_done_;
+  if (done == repetitions_) ++benchmarks_done_;
+  running_.reset();
+}
+
+bool RepetitionCounter::starting(const std::string& benchmark, std::int64_t iterations) {
+  const bool same_repetition =
+      running_ && running_->benchmark == benchmark && iterations > running_->iterations;
+  const bool ended = running_ && !same_repetition;
+  if (ended) finish_running();
+  running_ = Call{benchmark, iterations};
+  return ended;
+}
+
+bool RepetitionCounter::reported(const std::string& benchmark, std::size_t runs) {
+  if (running_ && running_->benchmark == benchmark) running_.reset();
+  std::size_t& done = done_[benchmark];
+  if (done >= runs) return false;
+  repetitions_done_ += runs - done;
+  if (done < repetitions_ && runs >= repetitions_) ++benchmarks_done_;
+  done = runs;
+  return true;
+}
+
+namespace {
+
+RepetitionCounter& counter() {
+  static RepetitionCounter the_counter;
+  return the_counter;
+}
+
+void print_progress() {
+  const RepetitionCounter& c = counter();
+  std::fprintf(stderr, "  [%zu/%zu repetitions, %zu/%zu benchmarks done]\n", c.repetitions_done(),
+               c.repetitions_total(), c.benchmarks_done(), c.benchmarks_total());
+  std::fflush(stderr);
+}
+
+}  // namespace
+
+std::function<void(benchmark::State&)> counted(const std::string& name,
+                                               std::function<void(benchmark::State&)> body) {
+  counter().add(name);
+  return [name, body = std::move(body)](benchmark::State& state) {
+    // Printed before the timed loop starts, so it costs the measurement nothing.
+    if (state.thread_index() == 0 && counter().starting(name, state.max_iterations)) {
+      print_progress();
+    }
+    body(state);
+  };
+}
+
+ProgressReporter::ProgressReporter(std::size_t repetitions) {
+  counter().expect_repetitions(repetitions);
+}
+
 bool ProgressReporter::ReportContext(const Context&) {
-  std::fprintf(stdout, "timing %zu runs (benchmarks x repetitions), in random order\n", total_);
+  const RepetitionCounter& c = counter();
+  std::fprintf(stderr, "timing %zu benchmarks x %zu repetitions, in random order\n",
+               c.benchmarks_total(), c.repetitions());
   return true;
 }
 
 void ProgressReporter::ReportRuns(const std::vector<Run>& runs) {
+  std::map<std::string, std::size_t> repetitions;
   for (const Run& run : runs) {
     if (run.error_occurred) {
-      std::fprintf(stdout, "  error in %s: %s\n", run.benchmark_name().c_str(),
+      std::fprintf(stderr, "  error in %s: %s\n", run.benchmark_name().c_str(),
                    run.error_message.c_str());
-      continue;
     }
-    if (run.run_type != Run::RT_Iteration) continue;
-    ++done_;
-    std::fprintf(stdout, "  [%zu/%zu] %s  %.4g %s\n", done_, total_, run.benchmark_name().c_str(),
-                 run.GetAdjustedRealTime(), benchmark::GetTimeUnitString(run.time_unit));
+    if (run.run_type == Run::RT_Iteration) ++repetitions[run.run_name.function_name];
   }
-  std::fflush(stdout);
+  bool changed = false;
+  for (const auto& [name, count] : repetitions) changed = counter().reported(name, count) || changed;
+  if (changed) print_progress();
 }
 
 }  // namespace bvhlab::bench

@@ -86,19 +86,14 @@ void time_bvh_build(benchmark::State& state, uint64_t n, const BvhBuilderInfo& b
   state.counters["n"] = double(n);
 }
 
-void time_trace(benchmark::State& state, const Prepared& prepared, const Traversal& traversal,
+void time_trace(benchmark::State& state, const TreeView& tree, const Traversal& traversal,
                 int threads) {
   const Camera camera;
   time_frames(state, camera,
-              [&](const Camera& c) { return trace_frame(prepared.view(), c, traversal, threads); });
+              [&](const Camera& c) { return trace_frame(tree, c, traversal, threads); });
   state.counters["rays"] = double(camera.width) * camera.height;
-}
-
-void time_trace(benchmark::State& state, const PreparedBvh& prepared,
-                const PacketTraversal& traversal, int threads) {
-  time_frames(state, Camera{}, [&](const Camera& c) {
-    return trace_frame_packets(prepared.view(), c, traversal, threads);
-  });
+  state.counters["rays_per_second"] = {state.counters["rays"],
+                                       benchmark::Counter::kIsIterationInvariantRate};
 }
 
 TreeCounters tree_counters(const Prepared& prepared, const Traversal& traversal) {

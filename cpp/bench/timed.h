@@ -9,7 +9,6 @@
 #include <string_view>
 #include <utility>
 
-#include "bvhlab/bvh/packet/traverse.h"
 #include "prepared.h"
 
 namespace bvhlab::bench {
@@ -41,12 +40,10 @@ void time_frames(benchmark::State& state, const Camera& camera, Trace trace) {
   }
 }
 
-/* Times tracing the whole image. */
-void time_trace(benchmark::State& state, const Prepared& prepared, const Traversal& traversal,
+/* Times tracing the whole image (trace_frame: making the primary batch and tracing it) through
+   any registered traversal of the tree's kind. */
+void time_trace(benchmark::State& state, const TreeView& tree, const Traversal& traversal,
                 int threads = 1);
-/* The same for an explicit BVH traced by 4x4 ray packets. */
-void time_trace(benchmark::State& state, const PreparedBvh& prepared,
-                const PacketTraversal& traversal, int threads = 1);
 
 /* The tree's shape and its cost per ray, as benchmark counters (measured once, untimed). */
 struct TreeCounters {

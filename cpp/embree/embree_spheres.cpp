@@ -1,11 +1,13 @@
 #include "embree_spheres.h"
 
+#include <algorithm>
 #include <cstddef>
 #include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
+#include "bvhlab/trace/batch.h"
 #include "embree/stdout_capture.h"
 
 namespace bvhlab::embree {
@@ -60,6 +62,40 @@ Hit intersect1(RTCScene scene, RTCIntersectContext& ctx, const Ray& ray) {
   RTCRayHit rh = ray_hit(ray);
   rtcIntersect1(scene, &ctx, &rh);
   return to_hit(rh.hit.geomID, rh.hit.primID, rh.ray.tfar);
+}
+
+/* rtcOccluded sets tfar to -inf where the ray is occluded. */
+constexpr float kOccludedTfar = -std::numeric_limits<float>::infinity();
+constexpr Hit kOccludedHit{kOccludedTfar, kOccluded, kNoHit};
+
+Hit occluded1(RTCScene scene, RTCIntersectContext& ctx, const Ray& ray) {
+  RTCRay r = ray_hit(ray).ray;
+  rtcOccluded1(scene, &ctx, &r);
+  return r.tfar == kOccludedTfar ? kOccludedHit : Hit{};
+}
+
+/* Rays [first, first + count) of a batch into one RTCRayHit16 (hit fields only for closest),
+   lanes past them and rays with tmin > tmax masked off in `valid`. */
+void fill16(std::span<const Ray> rays, std::size_t first, std::size_t count, RTCRayHit16& rh,
+            int* valid) {
+  for (std::size_t lane = 0; lane < 16; ++lane) {
+    const Ray& ray = rays[first + (lane < count ? lane : 0)];
+    valid[lane] = lane < count && ray.tmin <= ray.tmax ? -1 : 0;
+    rh.ray.org_x[lane] = ray.origin.x;
+    rh.ray.org_y[lane] = ray.origin.y;
+    rh.ray.org_z[lane] = ray.origin.z;
+    rh.ray.tnear[lane] = ray.tmin;
+    rh.ray.dir_x[lane] = ray.dir.x;
+    rh.ray.dir_y[lane] = ray.dir.y;
+    rh.ray.dir_z[lane] = ray.dir.z;
+    rh.ray.time[lane] = 0.0f;
+    rh.ray.tfar[lane] = ray.tmax;
+    rh.ray.mask[lane] = ~0u;
+    rh.ray.id[lane] = unsigned(lane);
+    rh.ray.flags[lane] = 0;
+    rh.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
+  }
 }
 
 }  // namespace
@@ -119,61 +155,49 @@ Hit EmbreeSpheres::trace(const Ray& ray) const {
   return hit;
 }
 
-Frame EmbreeSpheres::trace_frame(const Camera& camera) const {
-  Frame frame{camera.width, camera.height,
-              std::vector<Hit>(std::size_t(camera.width) * camera.height)};
-  RTCIntersectContext ctx = context(true);
-  for (int y = 0; y < camera.height; ++y) {
-    Hit* row = frame.hits.data() + std::size_t(y) * camera.width;
-    for (int x = 0; x < camera.width; ++x)
-      row[x] = intersect1(scene_.get(), ctx, camera.primary_ray(x, y));
-  }
-  device_.check("rtcIntersect1");  // once a frame: the check takes a lock in Embree
-  return frame;
-}
-
-Frame EmbreeSpheres::trace_frame_packets(const Camera& camera) const {
-  constexpr int kTile = 4;  // 4x4 = 16 lanes
-  const int w = camera.width, h = camera.height;
-  Frame frame{w, h, std::vector<Hit>(std::size_t(w) * h)};
-  RTCIntersectContext ctx = context(true);
-  // rtcIntersect16 requires both the packet and its valid mask 64-byte aligned (RTCRayHit16 is
-  // RTC_ALIGN(64); the mask must be told).
-  RTCRayHit16 rh;
-  alignas(64) int valid[16];
-  for (int ty = 0; ty < h; ty += kTile) {
-    for (int tx = 0; tx < w; tx += kTile) {
-      for (int lane = 0; lane < 16; ++lane) {
-        const int x = tx + lane % kTile, y = ty + lane / kTile;
-        valid[lane] = x < w && y < h ? -1 : 0;
-        // A lane off the image still gets a well-formed ray (the edge pixel's), though masked.
-        const Ray ray = camera.primary_ray(std::min(x, w - 1), std::min(y, h - 1));
-        rh.ray.org_x[lane] = ray.origin.x;
-        rh.ray.org_y[lane] = ray.origin.y;
-        rh.ray.org_z[lane] = ray.origin.z;
-        rh.ray.tnear[lane] = ray.tmin;
-        rh.ray.dir_x[lane] = ray.dir.x;
-        rh.ray.dir_y[lane] = ray.dir.y;
-        rh.ray.dir_z[lane] = ray.dir.z;
-        rh.ray.time[lane] = 0.0f;
-        rh.ray.tfar[lane] = ray.tmax;
-        rh.ray.mask[lane] = ~0u;
-        rh.ray.id[lane] = unsigned(lane);
-        rh.ray.flags[lane] = 0;
-        rh.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
-        rh.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
-      }
-      rtcIntersect16(valid, scene_.get(), &ctx, &rh);
-      for (int lane = 0; lane < 16; ++lane) {
-        if (valid[lane] == 0) continue;
-        const int x = tx + lane % kTile, y = ty + lane / kTile;
-        frame.hits[std::size_t(y) * w + x] =
-            to_hit(rh.hit.geomID[lane], rh.hit.primID[lane], rh.ray.tfar[lane]);
+void EmbreeSpheres::trace1(std::span<const Ray> rays, Query query, std::span<Hit> hits,
+                           int threads) const {
+  for_each_chunk(rays.size(), threads, [&](std::size_t first, std::size_t n) {
+    RTCIntersectContext ctx = context(true);
+    for (std::size_t i = first; i < first + n; ++i) {
+      if (!(rays[i].tmin <= rays[i].tmax)) {
+        hits[i] = {};
+      } else {
+        hits[i] = query == Query::closest ? intersect1(scene_.get(), ctx, rays[i])
+                                          : occluded1(scene_.get(), ctx, rays[i]);
       }
     }
-  }
-  device_.check("rtcIntersect16");
-  return frame;
+  });
+  device_.check(query == Query::closest ? "rtcIntersect1" : "rtcOccluded1");  // once a batch:
+  // the check takes a lock in Embree
+}
+
+void EmbreeSpheres::trace16(std::span<const Ray> rays, Query query, std::span<Hit> hits,
+                            int threads) const {
+  for_each_chunk(rays.size(), threads, [&](std::size_t first, std::size_t n) {
+    RTCIntersectContext ctx = context(true);
+    // rtcIntersect16 requires both the packet and its valid mask 64-byte aligned (RTCRayHit16
+    // is RTC_ALIGN(64); the mask must be told).
+    RTCRayHit16 rh;
+    alignas(64) int valid[16];
+    for (std::size_t i = first; i < first + n; i += 16) {
+      const std::size_t count = std::min<std::size_t>(16, first + n - i);
+      fill16(rays, i, count, rh, valid);
+      if (query == Query::closest) {
+        rtcIntersect16(valid, scene_.get(), &ctx, &rh);
+        for (std::size_t lane = 0; lane < count; ++lane)
+          hits[i + lane] = valid[lane] == 0 ? Hit{}
+                                            : to_hit(rh.hit.geomID[lane], rh.hit.primID[lane],
+                                                     rh.ray.tfar[lane]);
+      } else {
+        rtcOccluded16(valid, scene_.get(), &ctx, &rh.ray);
+        for (std::size_t lane = 0; lane < count; ++lane)
+          hits[i + lane] =
+              valid[lane] != 0 && rh.ray.tfar[lane] == kOccludedTfar ? kOccludedHit : Hit{};
+      }
+    }
+  });
+  device_.check(query == Query::closest ? "rtcIntersect16" : "rtcOccluded16");
 }
 
 }  // namespace bvhlab::embree

@@ -9,11 +9,10 @@
 #include <optional>
 #include <span>
 
-#include "bvhlab/geom/camera.h"
 #include "bvhlab/geom/hit.h"
 #include "bvhlab/geom/ray.h"
 #include "bvhlab/geom/sphere.h"
-#include "bvhlab/trace/trace.h"
+#include "bvhlab/trace/batch_fn.h"
 #include "embree/embree_device.h"
 #include "embree/embree_stats.h"
 
@@ -36,11 +35,13 @@ class EmbreeSpheres {
   /* The nearest hit by rtcIntersect1; Hit.prim is the sphere's index in the span built over,
      Hit.leaf is kNoHit. Throws std::runtime_error if Embree reports an error. */
   Hit trace(const Ray& ray) const;
-  /* Every pixel's primary ray, one rtcIntersect1 each, row by row as bvhlab::trace_frame. */
-  Frame trace_frame(const Camera& camera) const;
-  /* The same frame by rtcIntersect16 over 4x4 pixel tiles; at the right and bottom edges of an
-     image whose size is not a multiple of 4, lanes off the image are masked off. */
-  Frame trace_frame_packets(const Camera& camera) const;
+  /* A batch (bvhlab's batch_fn.h) by rtcIntersect1, or rtcOccluded1 for Query::any (whose hits
+     are prim kOccluded, t -inf), one ray at a time on `threads` threads; a ray with tmin > tmax
+     misses. Primary rays are coherent: the context says so (a hint that changes no hit). */
+  void trace1(std::span<const Ray> rays, Query query, std::span<Hit> hits, int threads) const;
+  /* The same by rtcIntersect16 or rtcOccluded16, 16 consecutive rays a packet (the last may be
+     short); rays with tmin > tmax are masked off. */
+  void trace16(std::span<const Ray> rays, Query query, std::span<Hit> hits, int threads) const;
 
   /* Embree's statistics of the tree, if built on a verbose device (Config::verbose). */
   const std::optional<TreeStats>& stats() const { return stats_; }

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "bvhlab/geom/reference.h"
@@ -14,7 +15,9 @@
 #include "bvhlab/homework/build.h"
 #include "bvhlab/scene/scene.h"
 #include "bvhlab/testing/testing.h"
+#include "bvhlab/trace/batch.h"
 #include "bvhlab/trace/trace.h"
+#include "bvhlab/trace/traversals.h"
 #include "embree/stdout_capture.h"
 
 namespace bvhlab::embree {
@@ -34,6 +37,17 @@ struct HomeworkScene {
   }
   SceneView view() const { return {tree.nodes, leaf_spheres}; }
 };
+
+/* The primary image of `embree` by one of the registry's Embree lines. */
+Frame frame_by(std::string_view line, const EmbreeSpheres& embree, const Camera& camera) {
+  return bvhlab::trace_frame(TreeView(&embree), camera, *find_traversal(line));
+}
+Frame single_ray_frame(const EmbreeSpheres& embree, const Camera& camera) {
+  return frame_by("rtcIntersect1", embree, camera);
+}
+Frame packet_frame(const EmbreeSpheres& embree, const Camera& camera) {
+  return frame_by("rtcIntersect16", embree, camera);
+}
 
 bool t_close(double got, double want) {
   return std::abs(got - want) <= 1e-4 * std::abs(want);
@@ -56,8 +70,8 @@ TEST_P(EmbreeVsBvhlab, EveryPixelHasTheSameSphere) {
   const EmbreeSpheres embree(s.spheres);
   const Camera camera = test::small_camera();
   const Frame ours = bvhlab::trace_frame(s.view(), camera, test::recursive());
-  const Frame single = embree.trace_frame(camera);
-  const Frame packets = embree.trace_frame_packets(camera);
+  const Frame single = single_ray_frame(embree, camera);
+  const Frame packets = packet_frame(embree, camera);
   ASSERT_EQ(single.hits.size(), ours.hits.size());
   ASSERT_EQ(packets.hits.size(), ours.hits.size());
   int failures = 0;
@@ -84,9 +98,8 @@ TEST(EmbreeSpheres, ReproducesTheKnownChecksums) {
       {1, 37824}, {10, 275503}, {100, 3728103}, {1000, 65945430}};
   for (const auto& [n, sum] : known) {
     const EmbreeSpheres embree(make_uniform_scene(n).spheres);
-    EXPECT_EQ(checksum(embree.trace_frame(Camera{}).hits), sum) << "rtcIntersect1, N=" << n;
-    EXPECT_EQ(checksum(embree.trace_frame_packets(Camera{}).hits), sum)
-        << "rtcIntersect16, N=" << n;
+    EXPECT_EQ(checksum(single_ray_frame(embree, Camera{}).hits), sum) << "rtcIntersect1, N=" << n;
+    EXPECT_EQ(checksum(packet_frame(embree, Camera{}).hits), sum) << "rtcIntersect16, N=" << n;
   }
 }
 
@@ -98,8 +111,8 @@ TEST(EmbreeSpheres, PacketsEqualSingleRaysAtAnyImageSize) {
     Camera camera;
     camera.width = w;
     camera.height = h;
-    const Frame single = embree.trace_frame(camera);
-    const Frame packets = embree.trace_frame_packets(camera);
+    const Frame single = single_ray_frame(embree, camera);
+    const Frame packets = packet_frame(embree, camera);
     ASSERT_EQ(packets.width, w);
     ASSERT_EQ(packets.height, h);
     ASSERT_EQ(packets.hits.size(), std::size_t(w) * h);
@@ -161,18 +174,18 @@ TEST(EmbreeSpheres, EmptySceneMisses) {
   const EmbreeSpheres embree(std::span<const Sphere>{});
   EXPECT_EQ(embree.trace(Camera{}.primary_ray(256, 256)).prim, kNoHit);
   Camera camera = test::small_camera();
-  EXPECT_EQ(hit_pixels(embree.trace_frame_packets(camera).hits), 0u);
+  EXPECT_EQ(hit_pixels(packet_frame(embree, camera).hits), 0u);
 }
 
 TEST(EmbreeSpheres, MovedSceneStillTraces) {
   const Scene scene = make_uniform_scene(100);
   EmbreeSpheres a(scene.spheres);
-  const uint64_t want = checksum(a.trace_frame(test::small_camera()).hits);
+  const uint64_t want = checksum(single_ray_frame(a, test::small_camera()).hits);
   EmbreeSpheres b(std::move(a));
-  EXPECT_EQ(checksum(b.trace_frame(test::small_camera()).hits), want);
+  EXPECT_EQ(checksum(single_ray_frame(b, test::small_camera()).hits), want);
   EmbreeSpheres c(make_uniform_scene(1).spheres);
   c = std::move(b);
-  EXPECT_EQ(checksum(c.trace_frame_packets(test::small_camera()).hits), want);
+  EXPECT_EQ(checksum(packet_frame(c, test::small_camera()).hits), want);
   EXPECT_EQ(c.size(), 100u);
 }
 

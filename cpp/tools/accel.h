@@ -1,6 +1,7 @@
 #pragma once
 // What bvhlab-render traces, behind one interface: the homework's complete tree (any of its
-// builders and traversals), an explicit BVH (SAH or LBVH, binary or 8-wide), or Intel Embree.
+// builders), an explicit BVH (SAH or LBVH, binary or collapsed to 8-wide), or Intel Embree, each
+// traced by the registered traversal the request names (bvhlab/trace/traversals.h).
 
 #include <memory>
 #include <span>
@@ -17,10 +18,9 @@ class Accel {
   virtual ~Accel() = default;
 
   /* The image, on `threads` threads; Hit.leaf indexes leaf_spheres(). */
-  virtual Frame trace(const Camera& camera, int threads) const = 0;
-  /* The image through a counting traversal, with its cost; false where there is none. */
-  virtual bool trace_counted(const Camera& camera, int threads, Frame& frame,
-                             FrameCost& cost) const = 0;
+  Frame trace(const Camera& camera, int threads) const;
+  /* The image through the counting traversal, with its cost; false where there is none. */
+  bool trace_counted(const Camera& camera, int threads, Frame& frame, FrameCost& cost) const;
   virtual std::span<const Sphere> leaf_spheres() const = 0;
   virtual std::size_t bytes() const = 0;
   virtual uint64_t nodes() const = 0;
@@ -31,10 +31,25 @@ class Accel {
   std::string traversal; /* the traversal's name, as the report prints it */
   std::string slab;      /* the box test's */
   double build_seconds = 0;
+
+ protected:
+  /* The structure as its traversals read it. */
+  virtual TreeView tree() const = 0;
+  /* Hits as leaf_spheres() indexes them, where the traversal's do not already. */
+  virtual void fix_leaves(std::span<Hit>) const {}
+  const Traversal* traversal_ = nullptr;
+
+  friend std::unique_ptr<Accel> build_accel(const RenderRequest& r);
 };
 
+/* The traversal registry as a JSON array for --list: each traversal once, in registry order,
+   with its tree kind, alias, whether it takes a box test and exits any-hit early, and whether
+   this CPU runs it. */
+std::string traversal_registry_json();
+
 /* Builds what the request names, timing everything from the scene's definition to a structure
-   ready to trace (the spheres are made on the fly, on r.threads threads where it can). */
+   ready to trace (the spheres are made on the fly, on r.threads threads where it can). Throws
+   std::invalid_argument if the traversal is not one of the structure's kind. */
 std::unique_ptr<Accel> build_accel(const RenderRequest& r);
 
 }  // namespace bvhlab::cli

@@ -1,16 +1,19 @@
 // bvhlab-render: builds a tree (the homework's, an explicit BVH, or Embree's) over one of the
-// seeded scenes, traces one image and prints what it cost as one JSON object. Bad input: one
-// line on stderr, exit status 2, no file written.
+// seeded scenes, traces one image and prints what it cost as one JSON object. A failure is one
+// line on stderr and an exit status by its kind (cli/exit_code.h); no file is left half-written.
 
 #include <chrono>
+#include <filesystem>
 #include <iostream>
 #include <limits>
+#include <stdexcept>
 
 #include "accel.h"
 #include "bvhlab/io/image.h"
 #include "bvhlab/io/json.h"
 #include "bvhlab/io/memory.h"
 #include "bvhlab/trace/trace.h"
+#include "cli/build_info.h"
 #include "render_request.h"
 
 namespace {
@@ -23,16 +26,23 @@ double seconds_since(Clock::time_point start) {
 }
 
 void write_or_throw(const std::string& error) {
-  if (!error.empty()) throw cli::UsageError(error);
+  if (!error.empty()) throw cli::Failure(cli::ExitCode::io, error);
 }
 
 int run(int argc, char** argv) {
   const uint64_t baseline_rss = current_rss_bytes().value_or(0);
-  cli::Options opt = cli::render_options();
-  opt.parse(argc, argv);
-  if (opt.given("help")) {
-    std::cout << "usage: bvhlab-render [options]\n" << opt.help();
-    return 0;
+  const std::unique_ptr<cli::Options> options = cli::render_options();
+  const cli::Options& opt = *options;
+  switch (options->parse(argc, argv)) {
+    case cli::Options::Request::help:
+      std::cout << opt.help();
+      return 0;
+    case cli::Options::Request::version:
+      std::cout << "bvhlab-render " << cli::build_version() << "\ncommit " << cli::build_commit()
+                << "\n";
+      return 0;
+    case cli::Options::Request::run:
+      break;
   }
   if (opt.given("list")) {
     std::cout << cli::list_json() << "\n";
@@ -50,7 +60,8 @@ int run(int argc, char** argv) {
     Frame counted;
     accel->trace_counted(r.camera, r.threads, counted, cost);
     if (checksum(counted.hits) != checksum(frame.hits))
-      throw std::runtime_error("the counted trace disagrees with the timed one");
+      throw cli::Failure(cli::ExitCode::verification,
+                         "the counted trace disagrees with the timed one");
   }
   const std::span<const Sphere> leaf_spheres = accel->leaf_spheres();
   if (!r.out.empty()) write_or_throw(write_render(r.out, frame, leaf_spheres, r.camera));
@@ -80,7 +91,9 @@ int run(int argc, char** argv) {
   json.add("peak_rss_bytes", peak).add("baseline_rss_bytes", baseline_rss);
   json.add("peak_bytes_per_sphere",
            double(peak - std::min(peak, baseline_rss)) / double(r.spheres));
-  std::cout << json.str() << "\n";
+  json.add("commit", cli::build_commit());
+  std::cout << json.str() << "\n" << std::flush;
+  if (!std::cout) throw cli::Failure(cli::ExitCode::io, "cannot write the report to stdout");
   return 0;
 }
 
@@ -89,14 +102,20 @@ int run(int argc, char** argv) {
 int main(int argc, char** argv) {
   try {
     return run(argc, argv);
-  } catch (const bvhlab::cli::UsageError& e) {
+  } catch (const bvhlab::cli::Failure& e) {
     std::cerr << "bvhlab-render: " << e.what() << "\n";
-    return 2;
+    return int(e.code);
+  } catch (const std::invalid_argument& e) {  // a request the structure it names cannot take
+    std::cerr << "bvhlab-render: " << e.what() << "\n";
+    return int(bvhlab::cli::ExitCode::usage);
   } catch (const std::bad_alloc&) {
     std::cerr << "bvhlab-render: out of memory\n";
-    return 2;
+    return int(bvhlab::cli::ExitCode::out_of_memory);
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::cerr << "bvhlab-render: " << e.what() << "\n";
+    return int(bvhlab::cli::ExitCode::io);
   } catch (const std::exception& e) {
     std::cerr << "bvhlab-render: " << e.what() << "\n";
-    return 1;
+    return int(bvhlab::cli::ExitCode::internal);
   }
 }

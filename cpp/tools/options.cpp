@@ -1,45 +1,93 @@
 #include "options.h"
 
 #include <charconv>
+#include <string_view>
+#include <vector>
+
+#include "cli/help_formatter.h"
 
 namespace bvhlab::cli {
 
-void Options::value(const std::string& name, const std::string& fallback, const std::string& help) {
-  specs_[name] = {true, fallback, help};
-  order_.push_back(name);
+namespace {
+
+/* The option a command-line word names: "--spheres=10" and "--spheres" are "spheres". */
+std::string option_name(std::string_view arg) {
+  if (!arg.starts_with("--")) return "";
+  arg.remove_prefix(2);
+  return std::string(arg.substr(0, arg.find('=')));
+}
+
+}  // namespace
+
+Options::Options(const std::string& program, const std::string& description)
+    : app_(description, program) {
+  use_wrapped_help(app_);
+  app_.set_help_flag();  // -h/--help is found before parsing, so that it wins: a plain flag
+  app_.allow_extras();   // reported as this tool words them
+  const std::string help = "print this help and stop";
+  options_["help"] = app_.add_flag("-h,--help", help);
+}
+
+void Options::value(const std::string& name, const std::string& fallback,
+                    const std::string& value_name, const std::string& help) {
+  std::string& slot = values_[name];
+  slot = fallback;
+  const std::string described = fallback.empty() ? help : help + " (default " + fallback + ")";
+  CLI::Option* opt = app_.add_option("--" + name, slot, described);
+  opt->type_name(value_name)->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  options_[name] = opt;
 }
 
 void Options::flag(const std::string& name, const std::string& help) {
-  specs_[name] = {false, "", help};
-  order_.push_back(name);
+  CLI::Option* opt = app_.add_flag("--" + name, help);
+  opt->disable_flag_override();
+  options_[name] = opt;
 }
 
-void Options::parse(int argc, const char* const* argv) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg.rfind("--", 0) != 0) throw UsageError("unexpected argument '" + arg + "'");
-    const auto it = specs_.find(arg.substr(2));
-    if (it == specs_.end()) throw UsageError("unknown option '" + arg + "' (see --help)");
-    Spec& s = it->second;
-    if (s.given) throw UsageError("option '" + arg + "' given twice");
-    s.given = true;
-    if (!s.takes_value) continue;
-    if (i + 1 >= argc || std::string(argv[i + 1]).rfind("--", 0) == 0)
-      throw UsageError("option '" + arg + "' needs a value");
-    s.value = argv[++i];
+void Options::footer(const std::string& text) {
+  app_.footer(text);
+}
+
+Options::Request Options::parse(int argc, const char* const* argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  for (const std::string& arg : args)
+    if (arg == "-h" || arg == "--help") return Request::help;
+  for (const std::string& arg : args)
+    if (arg == "--version") return Request::version;
+  // CLI11 takes the word after an option as its value whatever it is; a value that is one of
+  // the options means the value was left out.
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string name = option_name(args[i]);
+    const bool joined = args[i].find('=') != std::string::npos;
+    if (!values_.contains(name)) {
+      if (joined && options_.contains(name))
+        throw UsageError("option '--" + name + "' takes no value");
+      continue;
+    }
+    if (joined ? args[i].ends_with("=")
+               : i + 1 == args.size() || options_.contains(option_name(args[i + 1])))
+      throw UsageError("option '--" + name + "' needs a value");
   }
-}
-
-const Options::Spec& Options::spec(const std::string& name) const {
-  return specs_.at(name);
+  try {
+    app_.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    throw UsageError(std::string(e.what()) + " (see --help)");
+  }
+  for (const std::string& extra : app_.remaining()) {
+    if (extra.starts_with("-")) throw UsageError("unknown option '" + extra + "' (see --help)");
+    throw UsageError("unexpected argument '" + extra + "'");
+  }
+  for (const auto& [name, opt] : options_)
+    if (opt->count() > 1) throw UsageError("option '--" + name + "' given twice");
+  return Request::run;
 }
 
 bool Options::given(const std::string& name) const {
-  return spec(name).given;
+  return options_.at(name)->count() > 0;
 }
 
 const std::string& Options::text(const std::string& name) const {
-  return spec(name).value;
+  return values_.at(name);
 }
 
 uint64_t Options::integer(const std::string& name, uint64_t lo, uint64_t hi) const {
@@ -54,16 +102,7 @@ uint64_t Options::integer(const std::string& name, uint64_t lo, uint64_t hi) con
 }
 
 std::string Options::help() const {
-  std::string out;
-  for (const std::string& name : order_) {
-    const Spec& s = spec(name);
-    std::string left = "  --" + name + (s.takes_value ? " VALUE" : "");
-    left.resize(std::max<std::size_t>(left.size() + 1, 24), ' ');
-    out += left + s.help;
-    if (s.takes_value && !s.value.empty()) out += " (default " + s.value + ")";
-    out += "\n";
-  }
-  return out;
+  return app_.help();
 }
 
 }  // namespace bvhlab::cli

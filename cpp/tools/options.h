@@ -1,46 +1,48 @@
 #pragma once
-// A small command-line parser: "--name value" pairs and "--flag"s, each declared once with its
-// help text. Every error is a UsageError whose message is one line naming the problem.
+// bvhlab-render's command line through CLI11: "--name value" or "--name=value" options and
+// "--flag"s, each declared once with its help, and -h/--help and --version. Every problem is a
+// UsageError whose message is one line naming it.
+
+#include <CLI/CLI.hpp>
 
 #include <cstdint>
 #include <map>
-#include <stdexcept>
 #include <string>
-#include <vector>
+
+#include "cli/exit_code.h"
 
 namespace bvhlab::cli {
 
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
 class Options {
  public:
-  /* Declares --name taking a value, with its default ("" for none) and help. */
-  void value(const std::string& name, const std::string& fallback, const std::string& help);
+  Options(const std::string& program, const std::string& description);
+
+  /* Declares --name taking a value, with its default ("" for none), the value's name in the
+     help (N, NAME, PATH) and its help. */
+  void value(const std::string& name, const std::string& fallback, const std::string& value_name,
+             const std::string& help);
   /* Declares --name taking no value. */
   void flag(const std::string& name, const std::string& help);
+  /* Text after the options in --help: what the output means, the exit statuses. */
+  void footer(const std::string& text);
 
-  /* Parses argv; throws UsageError on an unknown option, a missing value or a repeat. */
-  void parse(int argc, const char* const* argv);
+  enum class Request { run, help, version };
+  /* Parses argv. -h or --help anywhere is a request for help, whatever else the line holds;
+     then --version; otherwise throws UsageError on an unknown option, a missing value, a
+     repeat or a stray argument. */
+  Request parse(int argc, const char* const* argv);
 
   bool given(const std::string& name) const;
   const std::string& text(const std::string& name) const;
   /* The value as an integer in [lo, hi]; throws UsageError naming the option otherwise. */
   uint64_t integer(const std::string& name, uint64_t lo, uint64_t hi) const;
-  /* One line per option, for --help. */
+  /* The help, wrapped at 80 columns. */
   std::string help() const;
 
  private:
-  struct Spec {
-    bool takes_value;
-    std::string value;
-    std::string help;
-    bool given = false;
-  };
-  const Spec& spec(const std::string& name) const;
-  std::map<std::string, Spec> specs_;
-  std::vector<std::string> order_;
+  CLI::App app_;
+  std::map<std::string, std::string> values_;  // a map's nodes stay put: CLI11 writes into them
+  std::map<std::string, CLI::Option*> options_;
 };
 
 }  // namespace bvhlab::cli

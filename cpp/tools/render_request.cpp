@@ -6,11 +6,12 @@
 #include <filesystem>
 #include <sstream>
 
-#include "bvhlab/bvh/packet/traverse.h"
-#include "bvhlab/bvh/wide/traverse.h"
+#include "accel.h"
 #include "bvhlab/io/json.h"
 #include "bvhlab/io/memory.h"
 #include "bvhlab/io/tuned.h"
+#include "bvhlab/trace/registries.h"
+#include "bvhlab/trace/traversals.h"
 
 namespace bvhlab::cli {
 
@@ -29,17 +30,30 @@ std::vector<std::string_view> builder_names() {
   return names;
 }
 
-/* The explicit BVH's traversals: binary, 4x4-ray packets and 8-wide, each of the last two with
-   the fastest kernel this CPU has or a named one. */
-std::vector<std::string_view> bvh_traversal_names() {
-  std::vector<std::string_view> names{"binary", "packet16"};
-  for (const PacketTraversal& t : packet_traversals()) names.push_back(t.name);
-  names.push_back("wide8");
-  for (const WideTraversal& w : wide_traversals()) names.push_back(w.name);
+/* The registry's names and aliases of some tree kinds. */
+std::vector<std::string_view> names_of(std::initializer_list<TreeKind> kinds) {
+  std::vector<std::string_view> names;
+  for (TreeKind kind : kinds) {
+    for (std::string_view a : traversal_aliases(kind)) names.push_back(a);
+    for (std::string_view n : traversal_names(kind)) names.push_back(n);
+  }
   return names;
 }
 
-const std::vector<std::string_view> kEmbreeTraversals{"rtcIntersect1", "rtcIntersect16"};
+/* The explicit BVH's traversals: binary, 4x4-ray packets and 8-wide, each of the last two with
+   the fastest kernel this CPU has (the alias) or a named one. */
+std::vector<std::string_view> bvh_traversal_names() {
+  return names_of({TreeKind::bvh, TreeKind::wide_bvh});
+}
+
+constexpr bool kWithEmbree = BVHLAB_WITH_EMBREE;
+
+/* Embree's single rays, the default before its packets were registered. */
+constexpr std::string_view kDefaultEmbreeTraversal = "rtcIntersect1";
+
+/* Embree's traversals; none where it was not built. */
+const std::vector<std::string_view> kEmbreeTraversals =
+    kWithEmbree ? names_of({TreeKind::embree}) : std::vector<std::string_view>{};
 
 std::vector<std::string_view> scene_names() {
   std::vector<std::string_view> names;
@@ -61,8 +75,8 @@ void check_writable(const std::string& option, const std::string& path) {
   std::filesystem::path dir = std::filesystem::path(path).parent_path();
   if (dir.empty()) dir = ".";
   if (!std::filesystem::is_directory(dir) || access(dir.c_str(), W_OK) != 0)
-    throw UsageError("--" + option + " " + path + ": directory " + dir.string() +
-                     " does not exist or is not writable");
+    throw Failure(ExitCode::io, "--" + option + " " + path + ": directory " + dir.string() +
+                                    " does not exist or is not writable");
 }
 
 /* "1,3,5" as depths from 0 to 63. */
@@ -86,6 +100,35 @@ std::string json_names(const std::vector<std::string_view>& names) {
   return out + "]";
 }
 
+/* The registries as the benchmarks' results record them (trace/registries.h). */
+std::string registries_json() {
+  JsonObject out;
+  for (const auto& [key, names] : registry_names()) out.add(key, names);
+  return out.str();
+}
+
+/* Throws naming the first option given that the tree asked for would ignore. */
+void refuse_inapplicable(const Options& opt, const RenderRequest& r) {
+  if (r.embree && !kWithEmbree)
+    throw UsageError(
+        "--embree: this bvhlab-render was built without Embree "
+        "(-DBVHLAB_WITH_EMBREE=OFF)");
+  const std::string tree = r.embree ? "Embree" : r.builder_name;
+  const auto refuse = [&](const std::string& option, const std::string& why) {
+    if (opt.given(option)) throw UsageError("--" + option + " does not apply: " + why);
+  };
+  if (r.embree) refuse("builder", "--embree builds Embree's own tree");
+  if (r.builder == nullptr || r.embree) {
+    refuse("slab", tree + " has its own box test; --slab chooses the homework tree's");
+    refuse("cutoff", "the insertion-sort breakpoint is the homework builders', not " + tree + "'s");
+  }
+  if (r.bvh_builder == nullptr || r.embree)
+    refuse("leaf-size", "leaves of several spheres are explicit BVHs', not " + tree + "'s");
+  if (r.builder_name != "sah_binned" || r.embree)
+    refuse("bins", "only sah_binned bins, not " + tree);
+  if (!opt.given("hierarchy")) refuse("levels", "it chooses what --hierarchy draws");
+}
+
 /* Peak bytes a sphere while building, by structure: the homework tree's slot and leaf sphere;
    a BVH's input boxes, builder's scratch, nodes (up to two a sphere with leaves of one), ids,
    leaf spheres and 8-wide copy; Embree's scene copy and its own tree, allowed generously. */
@@ -96,40 +139,77 @@ uint64_t bytes_per_sphere(const RenderRequest& r) {
   return kCompleteTreeBytesPerSphere;
 }
 
+/* The JSON report's fields, one line each, for --help. */
+constexpr const char* kJsonFieldsHelp =
+    "Output: one JSON object on stdout, with these fields:\n"
+    "  scene, spheres, seed   the scene family, its sphere count N and its seed\n"
+    "  width, height          the image in pixels, one primary ray a pixel\n"
+    "  builder                the tree's builder, or embree\n"
+    "  cutoff                 the insertion-sort breakpoint\n"
+    "  cutoff_from            where it came from: option, tuned or default\n"
+    "  leaf_size              most spheres a leaf holds (explicit BVHs only)\n"
+    "  traversal              the traversal that traced the image\n"
+    "  slab                   the box test it used (embree for Embree)\n"
+    "  threads                threads for the build and the trace\n"
+    "  build_seconds          from the scene's definition to a tree ready to trace\n"
+    "  trace_seconds          tracing the image (the timed, not the counting, trace)\n"
+    "  checksum               sum over the pixels of the hit sphere's index + 1\n"
+    "  hit_pixels             pixels whose ray hits a sphere\n"
+    "  nodes                  the tree's nodes (null for Embree)\n"
+    "  depth                  the tree's depth, root 0 (null where not known)\n"
+    "  box_tests_per_ray      box tests a ray, counted (null if not counted)\n"
+    "  sphere_tests_per_ray   sphere tests a ray, counted (likewise)\n"
+    "  bytes                  the tree's size in bytes (null for Embree)\n"
+    "  peak_rss_bytes         the process's peak resident memory\n"
+    "  baseline_rss_bytes     its resident memory at the start, before any work\n"
+    "  peak_bytes_per_sphere  (peak_rss_bytes - baseline_rss_bytes) / spheres\n"
+    "  commit                 the git commit this program was built from\n";
+
 }  // namespace
 
-Options render_options() {
-  Options o;
-  o.value("scene", "uniform", "scene family: " + join(scene_names()));
-  o.value("spheres", "1000", "number of spheres N");
-  o.value("seed", std::to_string(kDefaultSeed), "scene seed (splitmix64)");
-  o.value("width", "512", "image width in pixels");
-  o.value("height", "512", "image height in pixels");
-  o.value("builder", std::string(builders().front().name),
-          "tree builder: " + join(builder_names()));
-  o.value("leaf-size", std::to_string(BvhConfig{}.max_leaf_size),
-          "most spheres a leaf of an explicit BVH holds, 1 to " +
-              std::to_string(BvhConfig::kMaxLeafSize));
-  o.value("bins", "16", "binned SAH's bins per axis, 8 to 32");
-  o.flag("embree", "trace the same scene with Intel Embree instead (one build thread)");
+std::unique_ptr<Options> render_options() {
+  auto o = std::make_unique<Options>(
+      "bvhlab-render",
+      "Builds a tree (the homework's, an explicit BVH, or Embree's) over one of the seeded "
+      "scenes, traces one image, prints what it cost as one JSON object and writes the images "
+      "asked for. Options take their value as --name VALUE or --name=VALUE.");
+  o->value("scene", "uniform", "NAME", "scene family: " + join(scene_names()));
+  o->value("spheres", "1000", "N", "number of spheres N");
+  o->value("seed", std::to_string(kDefaultSeed), "N", "scene seed (splitmix64)");
+  o->value("width", "512", "N", "image width in pixels");
+  o->value("height", "512", "N", "image height in pixels");
+  o->value("builder", std::string(builders().front().name), "NAME",
+           "tree builder: " + join(builder_names()));
+  o->value("leaf-size", std::to_string(BvhConfig{}.max_leaf_size), "N",
+           "most spheres a leaf of an explicit BVH holds, 1 to " +
+               std::to_string(BvhConfig::kMaxLeafSize));
+  o->value("bins", std::to_string(BvhConfig{}.bins), "N",
+           "binned SAH's bins per axis, " + std::to_string(BvhConfig::kMinBins) + " to " +
+               std::to_string(BvhConfig::kMaxBins) + " (sah_binned only)");
+  o->flag("embree", kWithEmbree
+                        ? "trace the same scene with Intel Embree instead (one build thread)"
+                        : "trace with Intel Embree (not available: built without Embree)");
   const auto tuned = tuned_cutoff();
-  o.value("cutoff", std::to_string(tuned ? tuned->cutoff : kDefaultCutoff),
-          "insertion-sort breakpoint, 1 to 1024" +
-              (tuned ? " (tuned: " + tuned->source.string() + ")" : std::string()));
-  o.value("traversal", "",
-          "traversal: " + join(traversal_names()) + " for the homework's tree (default " +
-              std::string(kDefaultTraversal) + "); " + join(bvh_traversal_names()) +
-              " for an explicit BVH (default packet16); " + join(kEmbreeTraversals) +
-              " with --embree");
-  o.value("slab", std::string(kDefaultSlab), "box test: " + join(slab_names()));
-  o.value("threads", "1", "threads for the build and the trace (the same image for any count)");
-  o.value("out", "", "shaded render to write (.png)");
-  o.value("heatmap", "", "heatmap of box tests per pixel to write (.png)");
-  o.value("hierarchy", "", "render with the boxes of tree levels drawn over it (.png)");
-  o.value("levels", "1,3,5", "the tree depths --hierarchy draws, 0 the root");
-  o.flag("no-counts", "skip the second, counting trace (box tests per ray, heatmap)");
-  o.flag("list", "print the scenes, builders, traversals and box tests as JSON, and stop");
-  o.flag("help", "print this help");
+  o->value("cutoff", std::to_string(tuned ? tuned->cutoff : kDefaultCutoff), "N",
+           "the homework builders' insertion-sort breakpoint, 1 to " + std::to_string(kMaxCutoff) +
+               (tuned ? " (tuned: " + tuned->source.string() + ")" : std::string()));
+  o->value("traversal", "", "NAME",
+           "traversal: " + join(traversal_names()) + " for the homework's tree (default " +
+               std::string(kDefaultTraversal) + "); " + join(bvh_traversal_names()) +
+               " for an explicit BVH (default packet16); " + join(kEmbreeTraversals) +
+               " with --embree (default " + std::string(kDefaultEmbreeTraversal) + ")");
+  o->value("slab", std::string(kDefaultSlab), "NAME",
+           "the homework's tree's box test: " + join(slab_names()));
+  o->value("threads", "1", "N",
+           "threads for the build and the trace (the same image for any count)");
+  o->value("out", "", "PATH", "shaded render to write (.png)");
+  o->value("heatmap", "", "PATH", "heatmap of box tests per pixel to write (.png)");
+  o->value("hierarchy", "", "PATH", "render with the boxes of tree levels drawn over it (.png)");
+  o->value("levels", "1,3,5", "LIST", "the tree depths --hierarchy draws, 0 the root");
+  o->flag("no-counts", "skip the second, counting trace (box tests per ray, heatmap)");
+  o->flag("list", "print the scenes, builders, traversals and box tests as JSON, and stop");
+  o->flag("version", "print the version and the commit this program was built from, and stop");
+  o->footer(std::string(kJsonFieldsHelp) + "\n" + kExitCodesHelp);
   return o;
 }
 
@@ -143,16 +223,16 @@ RenderRequest render_request(const Options& opt) {
   r.bvh_builder = find_bvh_builder(r.builder_name);
   r.embree = opt.given("embree");
   r.traversal = opt.text("traversal");
+  refuse_inapplicable(opt, r);
   if (r.embree) {
     r.builder = nullptr, r.bvh_builder = nullptr, r.builder_name = "embree";
-    if (r.traversal.empty()) r.traversal = kEmbreeTraversals.front();
+    if (r.traversal.empty()) r.traversal = kDefaultEmbreeTraversal;
     require_known("traversal", r.traversal, kEmbreeTraversals);
   } else if (r.bvh_builder != nullptr) {
     if (r.traversal.empty()) r.traversal = "packet16";
     require_known("traversal", r.traversal, bvh_traversal_names());
-    const WideTraversal* wide = find_wide_traversal(r.traversal);
-    const PacketTraversal* packet = find_packet_traversal(r.traversal);
-    if ((wide != nullptr && !wide->supported()) || (packet != nullptr && !packet->supported()))
+    const Traversal* traversal = find_traversal(r.traversal);
+    if (traversal != nullptr && !traversal->supported())
       throw UsageError("--traversal " + r.traversal + " needs an instruction set this CPU lacks");
   } else {
     if (r.traversal.empty()) r.traversal = kDefaultTraversal;
@@ -184,9 +264,10 @@ RenderRequest render_request(const Options& opt) {
                                                 r.camera.height, r.counts);
   const auto available = available_memory_bytes();
   if (available && needed > *available)
-    throw UsageError("--spheres " + std::to_string(r.spheres) + " needs about " +
-                     std::to_string(needed >> 20) + " MiB, but only " +
-                     std::to_string(*available >> 20) + " MiB are available");
+    throw Failure(ExitCode::out_of_memory,
+                  "--spheres " + std::to_string(r.spheres) + " needs about " +
+                      std::to_string(needed >> 20) + " MiB, but only " +
+                      std::to_string(*available >> 20) + " MiB are available");
   return r;
 }
 
@@ -196,7 +277,9 @@ std::string list_json() {
          ", \"traversals\": " + json_names(traversal_names()) +
          ", \"bvh_traversals\": " + json_names(bvh_traversal_names()) +
          ", \"embree_traversals\": " + json_names(kEmbreeTraversals) +
-         ", \"slabs\": " + json_names(slab_names()) + "}";
+         ", \"traversal_registry\": " + traversal_registry_json() +
+         ", \"slabs\": " + json_names(slab_names()) + ", \"registries\": " + registries_json() +
+         "}";
 }
 
 }  // namespace bvhlab::cli

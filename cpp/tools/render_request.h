@@ -2,6 +2,7 @@
 // What one bvhlab-render run is asked to do, parsed and checked in full before any work starts.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -34,11 +35,14 @@ struct RenderRequest {
   std::vector<int> levels;
 };
 
-/* The options bvhlab-render takes, with their defaults (the tuned cutoff, if any). */
-Options render_options();
+/* The options bvhlab-render takes, with their defaults (the tuned cutoff, if any), and the help
+   text's account of the JSON it prints and of its exit statuses. */
+std::unique_ptr<Options> render_options();
 
-/* The request the parsed options make; throws UsageError naming the first problem: an unknown
-   name, a number out of range, an unwritable output, or more memory than is available. */
+/* The request the parsed options make. Throws UsageError naming the first problem (an unknown
+   name, a number out of range, an option that does not apply to the tree asked for), a Failure
+   with ExitCode::io for an output directory that cannot take the file, and one with
+   ExitCode::out_of_memory for a run that needs more memory than is available. */
 RenderRequest render_request(const Options& options);
 
 /* The scenes, builders, traversals and box tests there are, as one JSON object. */

@@ -42,10 +42,44 @@ TEST(BvhQuality, ShapeCountsAddUp) {
     for (std::size_t k = 0; k < q.leaf_sizes.size(); ++k) prims += k * q.leaf_sizes[k];
     EXPECT_EQ(prims, boxes.size());
     EXPECT_LE(q.leaf_sizes.size(), BvhConfig{}.max_leaf_size + 1u);
-    EXPECT_DOUBLE_EQ(q.bytes_per_sphere, double(bvh.bytes()) / 4096);
+    EXPECT_DOUBLE_EQ(q.bytes_per_sphere, (32.0 * double(q.nodes) + 4 * 4096) / 4096);
     EXPECT_GT(q.depth, 8);
     EXPECT_GT(q.epo, 0);
   }
+}
+
+// By hand: a root over [0,4]x[0,1]x[0,1] (half area 4 + 1 + 4 = 9) with a leaf of three
+// spheres in [0,1]^3 (half area 3) and one of two in [3,4]x[0,1]^2 (3): (9 + 3 * 3 + 2 * 3) / 9.
+TEST(BvhQuality, HandBuiltTree) {
+  std::vector<Sphere> spheres;
+  for (int i = 0; i < 5; ++i) spheres.push_back({{i < 3 ? 0.5f : 3.5f, 0.5f, 0.5f}, 0.5f});
+  const Bvh bvh{{{{{0, 0, 0}, {4, 1, 1}}, 1, 0},
+                 {{{0, 0, 0}, {1, 1, 1}}, 0, 3},
+                 {{{3, 0, 0}, {4, 1, 1}}, 3, 2}},
+                {0, 1, 2, 3, 4}};
+  const BvhQuality q = bvh_quality(bvh, spheres, 0);
+  EXPECT_DOUBLE_EQ(q.sah_cost, (9.0 + 3 * 3 + 2 * 3) / 9);
+  EXPECT_EQ(q.nodes, 3u);
+  EXPECT_EQ(q.leaves, 2u);
+  EXPECT_EQ(q.depth, 1);
+  EXPECT_EQ(q.leaf_sizes, (std::vector<uint64_t>{0, 0, 1, 1}));
+  EXPECT_DOUBLE_EQ(q.bytes_per_sphere, (3 * 32.0 + 5 * 4) / 5);
+  EXPECT_EQ(q.epo_samples, 0u);
+}
+
+// Six touching unit spheres along x as the homework tree: the root (12x2x2, half area 52), its
+// left (8x2x2: 36), three pairs (4x2x2: 20) and six leaves (2x2x2: 12), as a Bvh of one sphere
+// a leaf: (52 + 36 + 3 * 20 + 6 * 12) / 52, three levels deep.
+TEST(BvhQuality, HomeworkTreeAsABvhByHand) {
+  std::vector<Sphere> spheres;
+  for (int i = 0; i < 6; ++i) spheres.push_back({{2.0f * float(i), 0, 0}, 1});
+  const test::TestScene s(spheres);
+  const Bvh bvh = bvh_of_complete_tree(s.trees[0].nodes, s.leaf_spheres[0]);
+  const BvhQuality q = bvh_quality(bvh, s.spheres, 0);
+  EXPECT_DOUBLE_EQ(q.sah_cost, (52.0 + 36 + 3 * 20 + 6 * 12) / 52);
+  EXPECT_EQ(q.nodes, 11u);
+  EXPECT_EQ(q.depth, 3);
+  EXPECT_EQ(q.leaf_sizes, (std::vector<uint64_t>{0, 6}));
 }
 
 // Spheres far apart: no node's box holds a sphere of another subtree, so EPO is 0; a root leaf

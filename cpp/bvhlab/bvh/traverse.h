@@ -3,6 +3,7 @@
 // children's boxes are tested, the nearer by entry distance is entered and the farther pushed
 // with its entry, and dropped when popped if a nearer hit has been found meanwhile. Leaves test
 // their spheres with intersect() and keep hit.h's rule: an exact tie in t goes to the lower index.
+// An any-hit query returns at the first sphere hit. trace/traversals.cpp registers it ("binary").
 
 #include <limits>
 #include <span>
@@ -13,6 +14,7 @@
 #include "bvhlab/geom/slab.h"
 #include "bvhlab/geom/sphere.h"
 #include "bvhlab/homework/traverse.h"
+#include "bvhlab/trace/batch_fn.h"
 
 namespace bvhlab {
 
@@ -36,9 +38,10 @@ inline std::vector<Sphere> bvh_leaf_spheres(std::span<const uint32_t> prim_ids,
   return out;
 }
 
-/* The nearest of leaf_spheres[first, first + count); Hit::leaf is the position in prim_ids. */
-template <class Stats>
-inline void test_bvh_leaf(std::span<const uint32_t> prim_ids, std::span<const Sphere> spheres,
+/* The nearest of leaf_spheres[first, first + count); Hit::leaf is the position in prim_ids.
+   Returns whether the query is answered: an any-hit query is at its first hit. */
+template <Query query, class Stats>
+inline bool test_bvh_leaf(std::span<const uint32_t> prim_ids, std::span<const Sphere> spheres,
                           uint32_t first, uint32_t count, const Ray& ray, Hit& best, Stats& stats) {
   for (uint32_t i = first; i < first + count; ++i) {
     ++stats.sphere_tests;
@@ -46,10 +49,12 @@ inline void test_bvh_leaf(std::span<const uint32_t> prim_ids, std::span<const Sp
     if (t == std::numeric_limits<float>::infinity()) continue;
     const Hit hit{t, prim_ids[i], i};  // prim_ids read only on a hit: it is another array
     if (hit.improves_on(best)) best = hit;
+    if constexpr (query == Query::any) return true;
   }
+  return false;
 }
 
-template <class Slab, class Stats>
+template <class Slab, Query query, class Stats>
 Hit trace_bvh(const BvhView& bvh, const Ray& ray, Stats& stats) {
   if (bvh.nodes.empty()) return {};
   Hit best{ray.tmax, kNoHit};
@@ -67,7 +72,9 @@ Hit trace_bvh(const BvhView& bvh, const Ray& ray, Stats& stats) {
     ++stats.nodes_visited;
     const BvhNode& node = bvh.nodes[at];
     if (node.is_leaf()) {
-      test_bvh_leaf(bvh.prim_ids, bvh.leaf_spheres, node.first, node.count, ray, best, stats);
+      if (test_bvh_leaf<query>(bvh.prim_ids, bvh.leaf_spheres, node.first, node.count, ray, best,
+                               stats))
+        return best;
     } else {
       ++stats.box_tests;
       ++stats.box_tests;
@@ -87,15 +94,6 @@ Hit trace_bvh(const BvhView& bvh, const Ray& ray, Stats& stats) {
     } while (stack[size].entry > best.t);
     at = stack[size].node;
   }
-}
-
-/* The timed and the counted instantiation with the Williams test (slab.h). */
-inline Hit trace_bvh_fast(const BvhView& bvh, const Ray& ray) {
-  NoStats none{};
-  return trace_bvh<SlabWilliams>(bvh, ray, none);
-}
-inline Hit trace_bvh_counted(const BvhView& bvh, const Ray& ray, TraversalStats& stats) {
-  return trace_bvh<SlabWilliams>(bvh, ray, stats);
 }
 
 }  // namespace bvhlab

@@ -2,17 +2,17 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <cmath>
+#include <map>
+#include <memory>
 #include <string>
+#include <tuple>
 #include <vector>
 
-#include "bvhlab/bvh/packet/traverse.h"
-#include "bvhlab/bvh/wide/traverse.h"
+#include "bvhlab/bvh/wide/wide_bvh.h"
 #include "bvhlab/scene/scene_family.h"
 #include "bvhlab/testing/bvh_testing.h"
 #include "bvhlab/testing/testing.h"
-#include "bvhlab/trace/trace_rays.h"
+#include "bvhlab/trace/trace.h"
 
 namespace bvhlab {
 namespace {
@@ -24,8 +24,10 @@ struct Trees {
   WideBvh wide;
   std::vector<Sphere> leaf_spheres;
 
-  BvhView view() const { return {bvh.nodes, bvh.prim_ids, leaf_spheres}; }
-  WideView wide_view() const { return {wide.nodes, wide.prim_ids, leaf_spheres}; }
+  TreeView view(TreeKind kind) const {
+    if (kind == TreeKind::wide_bvh) return WideView{wide.nodes, wide.prim_ids, leaf_spheres};
+    return BvhView{bvh.nodes, bvh.prim_ids, leaf_spheres};
+  }
 };
 
 std::vector<Trees> all_trees(std::span<const Sphere> spheres) {
@@ -43,58 +45,31 @@ std::vector<Trees> all_trees(std::span<const Sphere> spheres) {
   return out;
 }
 
-/* Rays -> hits, one at a time through a single-ray traversal. */
-template <class Trace>
-auto each_ray(Trace trace) {
-  return [trace](std::span<const Ray> rays) {
-    std::vector<Hit> hits;
-    for (const Ray& r : rays) hits.push_back(trace(r));
-    return hits;
-  };
-}
+/* A scene with every builder's trees, its pixels' and its hard rays, and both brute forces'
+   answers to them: made once per scene, shared by every traversal's tests. */
+struct Fixture {
+  std::vector<Sphere> spheres;
+  std::vector<Trees> trees;
+  std::vector<Ray> pixels, hard;
+  std::vector<test::Reference> pixel_refs, hard_refs;
+};
 
-/* Rays -> hits, sixteen at a time in the order given through a packet traversal. */
-template <class Trace>
-auto in_packets(Trace trace) {
-  return [trace](std::span<const Ray> rays) {
-    std::vector<Hit> hits;
-    for (std::size_t i = 0; i < rays.size(); i += kPacketSize) {
-      const std::size_t n = std::min<std::size_t>(kPacketSize, rays.size() - i);
-      const RayPacket p(rays.subspan(i, n), ~LaneMask{0});
-      PacketHits h(p);
-      trace(p, h);
-      for (std::size_t l = 0; l < n; ++l) hits.push_back(h[int(l)]);
-    }
-    return hits;
-  };
+const Fixture& fixture(const std::string& key, std::span<const Sphere> spheres, uint64_t seed) {
+  static std::map<std::string, std::unique_ptr<Fixture>> made;
+  auto& f = made[key];
+  if (!f) {
+    f = std::make_unique<Fixture>();
+    f->spheres.assign(spheres.begin(), spheres.end());
+    f->trees = all_trees(f->spheres);
+    f->pixels = test::camera_rays(test::small_camera());
+    f->pixel_refs = test::references(f->spheres, f->pixels);
+    f->hard = test::hard_rays(f->spheres, seed);
+    f->hard_refs = test::references(f->spheres, f->hard);
+  }
+  return *f;
 }
-
-/* Every traversal this CPU can run, as (name, rays -> hits) over one tree. */
-template <class Fn>
-void for_each_traversal(const Trees& t, Fn fn) {
-  fn(t.name + " binary", each_ray([&](const Ray& r) { return trace_bvh_fast(t.view(), r); }));
-  fn(t.name + " binary counted", each_ray([&](const Ray& r) {
-       TraversalStats s;
-       return trace_bvh_counted(t.view(), r, s);
-     }));
-  for (const WideTraversal& w : wide_traversals()) {
-    if (!w.supported()) continue;
-    const std::string name = t.name + " " + std::string(w.name);
-    fn(name, each_ray([&](const Ray& r) { return w.trace(t.wide_view(), r); }));
-    fn(name + " counted", each_ray([&](const Ray& r) {
-         TraversalStats s;
-         return w.trace_counted(t.wide_view(), r, s);
-       }));
-  }
-  for (const PacketTraversal& k : packet_traversals()) {
-    if (!k.supported()) continue;
-    const std::string name = t.name + " " + std::string(k.name);
-    fn(name, in_packets([&](const RayPacket& p, PacketHits& h) { k.trace(t.view(), p, h); }));
-    fn(name + " counted", in_packets([&](const RayPacket& p, PacketHits& h) {
-         PacketStats s;
-         k.trace_counted(t.view(), p, h, s);
-       }));
-  }
+const Fixture& uniform(uint32_t n) {
+  return fixture("uniform" + std::to_string(n), make_uniform_scene(n).spheres, n);
 }
 
 /* The float brute force bit for bit (prim and t), and the double one unless `allow_ill` and the
@@ -120,129 +95,144 @@ int mismatches(std::span<const Sphere> spheres, std::span<const Ray> rays, std::
   return failures;
 }
 
-class BvhTraversal : public testing::TestWithParam<uint32_t> {};
+/* The explicit BVHs' traversals, binary and 8-wide, one test each so that one this CPU lacks
+   shows as skipped. */
+std::vector<const Traversal*> bvh_lines() {
+  std::vector<const Traversal*> out = test::lines_of(TreeKind::bvh);
+  for (const Traversal* t : test::lines_of(TreeKind::wide_bvh)) out.push_back(t);
+  return out;
+}
 
-INSTANTIATE_TEST_SUITE_P(SceneSizes, BvhTraversal,
-                         testing::Values(1, 2, 3, 7, 8, 9, 1000, 1023, 1025, 4096));
-
-/* Every builder's trees by every traversal, exact on every pixel of the small camera: no
-   allowance for ill-conditioning, as the homework tree's test; `also(what, hits)` checks more. */
+/* Every tree of the fixture by one traversal, timed and counted, on the pixels (exact: no
+   allowance for ill-conditioning) or the hard rays. `also(what, hits)` checks more. */
 template <class Also = void (*)(const std::string&, const std::vector<Hit>&)>
-void expect_every_pixel_matches(
-    std::span<const Sphere> spheres,
+void expect_matches(
+    const Traversal& t, const Fixture& f, bool hard,
     Also also = [](const std::string&, const std::vector<Hit>&) {}) {
-  const Camera camera = test::small_camera();
-  const std::vector<Ray> rays = test::camera_rays(camera);
-  const std::vector<test::Reference> refs = test::references(spheres, rays);
-  int ill = 0;
-  for (const Trees& t : all_trees(spheres)) {
-    for_each_traversal(t, [&](const std::string& what, auto trace) {
-      const std::vector<Hit> hits = trace(rays);
-      EXPECT_EQ(mismatches(spheres, rays, hits, refs, false, what, ill), 0) << what;
-      also(what, hits);
-    });
-  }
-}
-
-TEST_P(BvhTraversal, EveryPixelMatchesBruteForce) {
-  expect_every_pixel_matches(make_uniform_scene(GetParam()).spheres);
-}
-
-TEST_P(BvhTraversal, StressRaysMatchBruteForce) {
-  const Scene scene = make_uniform_scene(GetParam());
-  const std::span<const Sphere> spheres = scene.spheres;
-  const std::vector<Ray> rays = test::hard_rays(spheres, GetParam());
-  const std::vector<test::Reference> refs = test::references(spheres, rays);
+  const std::vector<Ray>& rays = hard ? f.hard : f.pixels;
+  const std::vector<test::Reference>& refs = hard ? f.hard_refs : f.pixel_refs;
   int ill = 0, total = 0;
-  for (const Trees& t : all_trees(spheres)) {
-    for_each_traversal(t, [&](const std::string& what, auto trace) {
-      EXPECT_EQ(mismatches(spheres, rays, trace(rays), refs, true, what, ill), 0) << what;
-      total += int(rays.size());
-    });
+  for (const Trees& trees : f.trees) {
+    const TreeView view = trees.view(t.tree);
+    const std::string what = trees.name + " " + std::string(t.name);
+    const std::vector<Hit> hits =
+        hard ? test::trace_all(t, view, rays)
+             : trace_frame(view, test::small_camera(), t, 2).hits;  // pixels via the frame
+    std::vector<TraversalStats> work;
+    const std::vector<Hit> counted = test::trace_all_counted(t, view, rays, Query::closest, work);
+    EXPECT_EQ(mismatches(f.spheres, rays, hits, refs, hard, what, ill), 0) << what;
+    EXPECT_EQ(mismatches(f.spheres, rays, counted, refs, hard, what + " counted", ill), 0) << what;
+    also(what, hits);
+    total += 2 * int(rays.size());
   }
   EXPECT_LE(ill, total / 1000) << "too many rays excused as ill-conditioned";
 }
 
-class BvhTraversalFamily : public testing::TestWithParam<std::string> {};
+class BvhTraversal : public testing::TestWithParam<std::tuple<const Traversal*, uint32_t>> {
+ protected:
+  void SetUp() override {
+    if (!line().supported()) GTEST_SKIP() << line().name << ": not on this CPU";
+  }
+  const Traversal& line() const { return *std::get<0>(GetParam()); }
+};
+
+INSTANTIATE_TEST_SUITE_P(SceneSizes, BvhTraversal,
+                         testing::Combine(testing::ValuesIn(bvh_lines()),
+                                          testing::Values(1, 2, 3, 7, 8, 9, 1000, 1023, 1025,
+                                                          4096)),
+                         [](const auto& info) {
+                           return std::string(std::get<0>(info.param)->name) + "_n" +
+                                  std::to_string(std::get<1>(info.param));
+                         });
+
+TEST_P(BvhTraversal, EveryPixelMatchesBruteForce) {
+  expect_matches(line(), uniform(std::get<1>(GetParam())), false);
+}
+
+TEST_P(BvhTraversal, StressRaysMatchBruteForce) {
+  expect_matches(line(), uniform(std::get<1>(GetParam())), true);
+}
+
+class BvhTraversalFamily
+    : public testing::TestWithParam<std::tuple<const Traversal*, std::string>> {
+ protected:
+  void SetUp() override {
+    if (!line().supported()) GTEST_SKIP() << line().name << ": not on this CPU";
+  }
+  const Traversal& line() const { return *std::get<0>(GetParam()); }
+};
 
 INSTANTIATE_TEST_SUITE_P(Families, BvhTraversalFamily,
-                         testing::Values("uniform", "clustered", "mixed_radii", "ground"));
+                         testing::Combine(testing::ValuesIn(bvh_lines()),
+                                          testing::Values("uniform", "clustered", "mixed_radii",
+                                                          "ground")),
+                         [](const auto& info) {
+                           return std::string(std::get<0>(info.param)->name) + "_" +
+                                  std::get<1>(info.param);
+                         });
 
-/* Every builder and every binary, 8-wide and packet traversal on every scene family. */
+/* Every builder's trees on every scene family. */
 TEST_P(BvhTraversalFamily, EveryPixelMatchesBruteForce) {
-  expect_every_pixel_matches(make_scene(*find_scene_family(GetParam()), 1025).spheres);
+  const std::string& family = std::get<1>(GetParam());
+  expect_matches(
+      line(), fixture(family, make_scene(*find_scene_family(family), 1025).spheres, 1025), false);
 }
+
+class BvhLine : public testing::TestWithParam<const Traversal*> {
+ protected:
+  void SetUp() override {
+    if (!GetParam()->supported()) GTEST_SKIP() << GetParam()->name << ": not on this CPU";
+  }
+  const Traversal& line() const { return *GetParam(); }
+};
+
+INSTANTIATE_TEST_SUITE_P(Registry, BvhLine, testing::ValuesIn(bvh_lines()),
+                         [](const auto& info) { return std::string(info.param->name); });
 
 /* Tiles of 4x4 pixels, with partial tiles at the edges (98 = 24 * 4 + 2), give the single-ray
    frame for any thread count, and the counted frame gives it too with each ray's own work. */
-TEST(PacketFrames, TilesGiveTheSingleRayFrame) {
+TEST_P(BvhLine, FramesOfPartialTilesAreTheSingleRayFrame) {
   const Scene scene = make_uniform_scene(20000);
   Camera camera;
   camera.width = 98;
   camera.height = 61;
   const Trees t = std::move(all_trees(scene.spheres).front());
-  const Frame single =
-      trace_frame_with(camera, [&](const Ray& r) { return trace_bvh_fast(t.view(), r); });
-  for (const PacketTraversal& k : packet_traversals()) {
-    if (!k.supported()) continue;
-    for (int threads : {1, 2, 3}) {
-      const Frame frame = trace_frame_packets(t.view(), camera, k, threads);
-      ASSERT_EQ(frame.hits.size(), single.hits.size());
-      for (std::size_t i = 0; i < single.hits.size(); ++i) {
-        ASSERT_EQ(frame.hits[i].prim, single.hits[i].prim) << k.name << " pixel " << i;
-        ASSERT_EQ(frame.hits[i].t, single.hits[i].t) << k.name << " pixel " << i;
-      }
+  const std::vector<Hit> single =
+      test::trace_all(*find_traversal("binary"), t.view(TreeKind::bvh), test::camera_rays(camera));
+  for (int threads : {1, 2, 3}) {
+    const Frame frame = trace_frame(t.view(line().tree), camera, line(), threads);
+    ASSERT_EQ(frame.hits.size(), single.size());
+    for (std::size_t i = 0; i < single.size(); ++i) {
+      ASSERT_EQ(frame.hits[i].prim, single[i].prim) << "pixel " << i;
+      ASSERT_EQ(frame.hits[i].t, single[i].t) << "pixel " << i;
     }
-    FrameCost cost;
-    const Frame counted = trace_frame_packets_counted(t.view(), camera, k, cost, 2);
-    for (std::size_t i = 0; i < single.hits.size(); ++i) {
-      ASSERT_EQ(counted.hits[i].prim, single.hits[i].prim) << k.name << " pixel " << i;
-      // Every ray tests the root's box; a hit ray has also tested its sphere.
-      ASSERT_GE(cost.box_tests[i], 1u) << k.name << " pixel " << i;
-    }
-    EXPECT_GE(cost.total.sphere_tests, hit_pixels(single.hits)) << k.name;
-    EXPECT_EQ(cost.box_tests.size(), single.hits.size());
   }
+  FrameCost cost;
+  const Frame counted = trace_frame_counted(t.view(line().tree), camera, line(), cost, 2);
+  for (std::size_t i = 0; i < single.size(); ++i) {
+    ASSERT_EQ(counted.hits[i].prim, single[i].prim) << "pixel " << i;
+    // Every ray tests the root's box (or boxes); a hit ray has also tested its sphere.
+    ASSERT_GE(cost.box_tests[i], 1u) << "pixel " << i;
+  }
+  EXPECT_GE(cost.total.sphere_tests, hit_pixels(single));
+  EXPECT_EQ(cost.box_tests.size(), single.size());
 }
 
 // Each sphere twice, at i and i + n: every hit is an exact tie, which goes to the lower index.
-TEST(BvhTraversal, DuplicateSpheresTieToTheLowerIndex) {
+TEST_P(BvhLine, DuplicateSpheresTieToTheLowerIndex) {
   const Scene base = make_uniform_scene(500);
   std::vector<Sphere> spheres(base.spheres.begin(), base.spheres.end());
   spheres.insert(spheres.end(), base.spheres.begin(), base.spheres.end());
-  expect_every_pixel_matches(spheres, [](const std::string& what, const std::vector<Hit>& hits) {
-    for (const Hit& h : hits) ASSERT_TRUE(h.prim == kNoHit || h.prim < 500) << what;
-  });
+  expect_matches(line(), fixture("duplicates", spheres, 500), false,
+                 [](const std::string& what, const std::vector<Hit>& hits) {
+                   for (const Hit& h : hits) ASSERT_TRUE(h.prim == kNoHit || h.prim < 500) << what;
+                 });
 }
 
-TEST(BvhTraversal, EmptyTreeMisses) {
-  const Ray ray{{0, 0, 0}, {0, 0, 1}};
-  EXPECT_EQ(trace_bvh_fast({}, ray).prim, kNoHit);
-  for (const WideTraversal& w : wide_traversals()) {
-    if (w.supported()) {
-      EXPECT_EQ(w.trace({}, ray).prim, kNoHit) << w.name;
-    }
-  }
-  const Ray one[] = {ray};
-  const RayPacket packet(one, ~LaneMask{0});
-  EXPECT_EQ(packet.valid, 1u);
-  for (const PacketTraversal& k : packet_traversals()) {
-    if (!k.supported()) continue;
-    PacketHits hits(packet);
-    k.trace({}, packet, hits);
-    EXPECT_EQ(hits[0].prim, kNoHit) << k.name;
-  }
-}
-
-TEST(BvhTraversal, WideRegistryHasAScalarFallback) {
-  ASSERT_NE(find_wide_traversal("wide8_scalar"), nullptr);
-  EXPECT_TRUE(find_wide_traversal("wide8_scalar")->supported());
-  EXPECT_TRUE(fastest_wide_traversal().supported());
-  EXPECT_EQ(find_wide_traversal("wide4"), nullptr);
-  ASSERT_NE(find_packet_traversal("packet16_scalar"), nullptr);
-  EXPECT_TRUE(find_packet_traversal("packet16_scalar")->supported());
-  EXPECT_TRUE(fastest_packet_traversal().supported());
-  EXPECT_EQ(find_packet_traversal("packet8"), nullptr);
+TEST_P(BvhLine, EmptyTreeMisses) {
+  const TreeView empty = line().tree == TreeKind::wide_bvh ? TreeView(WideView{}) : BvhView{};
+  for (const Query q : kQueries)
+    EXPECT_EQ(trace_one(line(), empty, Ray{{0, 0, 0}, {0, 0, 1}}, q).prim, kNoHit);
 }
 
 }  // namespace

@@ -5,11 +5,14 @@
 // closed: a ray that only touches a face, edge or corner hits it. A ray parallel to a slab and
 // exactly on one of its planes gives 0 * inf = NaN there; every variant orders its comparisons
 // so that a NaN leaves the interval as it was (the ray runs inside the slab), given RayInv's
-// single sign for zero. Adding a variant: a struct here and a type in traverse.cpp's list.
+// single sign for zero. Adding a variant: a struct here, its type in Slabs below (which every
+// homework traversal, the box-test tests and the slab_test experiment take it from), and, if it
+// needs one, a test of its own in slab_test.cpp.
 
 #include <immintrin.h>
 
 #include <limits>
+#include <tuple>
 
 #include "bvhlab/geom/aabb.h"
 #include "bvhlab/geom/ray.h"
@@ -128,5 +131,9 @@ struct SlabSimd {
     return entry <= _mm_cvtss_f32(far) ? entry : kMissed;
   }
 };
+
+/* Every box test, the homework's first: the registry of box tests (trace/traversals.cpp makes each
+   homework traversal with each of them). */
+using Slabs = std::tuple<SlabWilliams, SlabSmits, SlabMinMax, SlabMinMaxRobust, SlabSimd>;
 
 }  // namespace bvhlab

@@ -6,12 +6,11 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <string_view>
+#include <tuple>
 #include <vector>
 
 #include "bvhlab/geom/reference.h"
 #include "bvhlab/geom/rng.h"
-#include "bvhlab/homework/traverse.h"
 #include "bvhlab/testing/testing.h"
 
 namespace bvhlab {
@@ -27,7 +26,7 @@ RefBoxEntry reference(const Aabb& box, const Ray& ray, double tmin, double tmax)
 const Aabb kUnitBox{{1, 1, 1}, {2, 2, 2}};
 
 /* Every box test must give the same answers: SlabWilliams is the homework's, the rest are the
-   variants traverse.cpp registers. */
+   other variants of Slabs. */
 template <class Slab>
 class SlabTest : public testing::Test {
  public:
@@ -39,16 +38,15 @@ class SlabTest : public testing::Test {
   }
 };
 
-using AllSlabs = testing::Types<SlabWilliams, SlabSmits, SlabMinMax, SlabMinMaxRobust, SlabSimd>;
+/* Every box test of slab.h's Slabs, the registry's, so none goes untested. */
+template <class Tuple>
+struct TypesOf;
+template <class... S>
+struct TypesOf<std::tuple<S...>> {
+  using type = testing::Types<S...>;
+};
+using AllSlabs = TypesOf<Slabs>::type;
 TYPED_TEST_SUITE(SlabTest, AllSlabs);
-
-// A variant registered for traversal but missing from AllSlabs would go untested.
-TEST(Slabs, EveryRegisteredVariantIsTested) {
-  const std::vector<std::string_view> tested = {SlabWilliams::kName, SlabSmits::kName,
-                                                SlabMinMax::kName, SlabMinMaxRobust::kName,
-                                                SlabSimd::kName};
-  EXPECT_EQ(slab_names(), tested);
-}
 
 TYPED_TEST(SlabTest, AxisParallelRaysWithSignedZeros) {
   using F = TestFixture;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <bit>
 #include <cstring>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -131,6 +132,38 @@ TEST(Builders, HomeworkComesFirstAndNamesResolve) {
   EXPECT_EQ(builders()[0].name, "homework");
   for (const BuilderInfo& b : builders()) EXPECT_EQ(find_builder(b.name), &b);
   EXPECT_EQ(find_builder("no such builder"), nullptr);
+}
+
+// By hand: unit spheres at the corners of [0,4]x[0,12]x[0,8], numbered out of order. The homework
+// cuts x, then y, then z, so leaf k is the corner whose (x, y, z) are the bits of k; longest_axis
+// cuts the root's longest extent, y (6 x 14 x 10), then z (6 x 2 x 10), then x, so leaf k is the
+// corner whose (y, z, x) are its bits.
+TEST(Builders, BoxCornersInHandComputedOrder) {
+  constexpr int kCornerOf[8] = {5, 2, 7, 0, 3, 6, 1, 4};  // sphere i sits at corner kCornerOf[i]
+  std::vector<Aabb> boxes;
+  for (const int c : kCornerOf) {
+    const Vec3 centre{c & 4 ? 4.0f : 0.0f, c & 2 ? 12.0f : 0.0f, c & 1 ? 8.0f : 0.0f};
+    boxes.push_back({centre - Vec3{1, 1, 1}, centre + Vec3{1, 1, 1}});
+  }
+  const auto sphere_at = [&](int corner) {
+    return uint32_t(std::find(std::begin(kCornerOf), std::end(kCornerOf), corner) -
+                    std::begin(kCornerOf));
+  };
+  const CompleteTree homework = build_tree(*find_builder("homework"), boxes);
+  const CompleteTree longest = build_tree(*find_builder("longest_axis"), boxes);
+  for (int k = 0; k < 8; ++k) {
+    EXPECT_EQ(homework.nodes[k].prim(), sphere_at(k)) << "leaf " << k;
+    const int x = k & 1, y = k >> 2 & 1, z = k >> 1 & 1;
+    EXPECT_EQ(longest.nodes[k].prim(), sphere_at(x * 4 + y * 2 + z)) << "leaf " << k;
+  }
+  // Interior nodes 3 (the root), 1 and 5 (depth 1), 0, 2, 4, 6 (depth 2).
+  const int depth_of[7] = {2, 1, 2, 0, 2, 1, 2};
+  for (int i = 0; i < 7; ++i) {
+    EXPECT_EQ(homework.nodes[i].split_axis(), depth_of[i]) << "node " << i;
+    EXPECT_EQ(longest.nodes[i].split_axis(), (depth_of[i] + 1) % 3) << "node " << i;
+  }
+  EXPECT_TRUE(same_box(homework.nodes[3].box, {{-1, -1, -1}, {5, 13, 9}}));
+  EXPECT_TRUE(same_box(homework.nodes[1].box, {{-1, -1, -1}, {1, 13, 9}}));
 }
 
 TEST(Builders, UniformScenesGiveTheHomeworkTree) {

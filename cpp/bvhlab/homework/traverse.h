@@ -1,17 +1,17 @@
 #pragma once
-// Traversals of the complete tree, chosen by name with the box test they use. Each is one
-// function template over (box test, counting); traverse.cpp instantiates the grid.
+// What the traversals of the complete tree share: the view they read, the leaf test, and the
+// counters of the timed path. Each traversal is one function template over (box test, query,
+// counting) in traverse_recursive.h or traverse_stack.h; trace/traversals.cpp registers them.
 
 #include <limits>
 #include <span>
-#include <string>
 #include <string_view>
-#include <vector>
 
 #include "bvhlab/geom/hit.h"
 #include "bvhlab/geom/ray.h"
 #include "bvhlab/geom/sphere.h"
 #include "bvhlab/homework/node.h"
+#include "bvhlab/trace/batch_fn.h"
 
 namespace bvhlab {
 
@@ -39,31 +39,21 @@ struct NoStats {
   Nothing nodes_visited, box_tests, sphere_tests;
 };
 
-using TraverseFn = Hit (*)(const SceneView&, const Ray&);
-using CountedTraverseFn = Hit (*)(const SceneView&, const Ray&, TraversalStats&);
-
-struct Traversal {
-  std::string name; /* "<traversal>" */
-  std::string slab; /* the box test's name */
-  TraverseFn trace;
-  CountedTraverseFn trace_counted;
-};
-
 inline constexpr std::string_view kDefaultTraversal = "recursive";
 inline constexpr std::string_view kDefaultSlab = "williams";
 
-std::vector<std::string_view> traversal_names();
-std::vector<std::string_view> slab_names();
-/* The traversal with this name and box test, or nullptr if either name is unknown. */
-const Traversal* find_traversal(std::string_view name, std::string_view slab = kDefaultSlab);
-
-/* The nearest sphere a leaf holds, tested as the homework does: once a leaf is reached. */
-template <class Stats>
-inline void test_leaf(const SceneView& scene, uint32_t leaf, const Ray& ray, Hit& best,
+/* The nearest sphere a leaf holds, tested as the homework does: once a leaf is reached. Returns
+   whether the query is answered: an any-hit query is once a sphere is hit. */
+template <Query query, class Stats>
+inline bool test_leaf(const SceneView& scene, uint32_t leaf, const Ray& ray, Hit& best,
                       Stats& stats) {
   ++stats.sphere_tests;
   const Hit hit{intersect(scene.leaf_spheres[leaf], ray, best.t), scene.nodes[leaf].prim(), leaf};
-  if (hit.t != std::numeric_limits<float>::infinity() && hit.improves_on(best)) best = hit;
+  if (hit.t != std::numeric_limits<float>::infinity() && hit.improves_on(best)) {
+    best = hit;
+    return query == Query::any;
+  }
+  return false;
 }
 
 }  // namespace bvhlab

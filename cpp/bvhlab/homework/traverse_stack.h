@@ -7,6 +7,7 @@
 //   trace_nearest_entry       both children's boxes tested, the nearer entered first and the
 //                             farther pushed with its entry distance, dropped if a nearer hit
 //                             comes first.
+// An any-hit query returns at the first sphere hit.
 
 #include <limits>
 
@@ -21,7 +22,7 @@ struct PendingSubtree {
 };
 inline constexpr int kStackSize = 32;
 
-template <class Slab, bool by_split_sign, class Stats>
+template <class Slab, bool by_split_sign, Query query, class Stats>
 Hit trace_stack(const SceneView& scene, const Ray& ray, Stats& stats) {
   if (scene.nodes.empty()) return {};
   Hit best{ray.tmax, kNoHit};
@@ -32,7 +33,7 @@ Hit trace_stack(const SceneView& scene, const Ray& ray, Stats& stats) {
   for (;;) {
     ++stats.nodes_visited;
     if (n == 1) {
-      test_leaf(scene, first, ray, best, stats);
+      if (test_leaf<query>(scene, first, ray, best, stats)) return best;
     } else {
       const uint32_t left = left_size(n);
       const Node& node = scene.nodes[first + left - 1];
@@ -53,7 +54,7 @@ Hit trace_stack(const SceneView& scene, const Ray& ray, Stats& stats) {
   }
 }
 
-template <class Slab, class Stats>
+template <class Slab, Query query, class Stats>
 Hit trace_nearest_entry(const SceneView& scene, const Ray& ray, Stats& stats) {
   if (scene.nodes.empty()) return {};
   Hit best{ray.tmax, kNoHit};
@@ -76,7 +77,7 @@ Hit trace_nearest_entry(const SceneView& scene, const Ray& ray, Stats& stats) {
   for (;;) {
     ++stats.nodes_visited;
     if (at.n == 1) {
-      test_leaf(scene, at.first, ray, best, stats);
+      if (test_leaf<query>(scene, at.first, ray, best, stats)) return best;
     } else {
       const uint32_t left = left_size(at.n);
       Entered l{at.first, left, 0.0f}, r{at.first + left, at.n - left, 0.0f};

@@ -52,16 +52,28 @@ struct Comparer {
       ADD_FAILURE() << msg.str();
     }
   }
-  /* Traces every ray through `view` and checks it. */
+  /* Traces every ray through `view` as one batch and checks it; and the same batch as an
+     any-hit query, which must be occluded exactly where the float brute force hits, by a sphere
+     the ray hits at the t given. */
   void check_all(const Traversal& traversal, const SceneView& view, std::span<const Ray> rays,
                  std::span<const test::Reference> refs, const std::string& what) {
+    const std::vector<Hit> hits = test::trace_all(traversal, view, rays);
     for (std::size_t i = 0; i < rays.size(); ++i)
-      check(rays[i], traversal.trace(view, rays[i]), refs[i], what + " ray " + std::to_string(i));
+      check(rays[i], hits[i], refs[i], what + " ray " + std::to_string(i));
+    const std::vector<Hit> any = test::trace_all(traversal, view, rays, Query::any);
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      const bool ok = (any[i].prim != kNoHit) == (refs[i].fb.prim != kNoHit) &&
+                      (any[i].prim == kNoHit ||
+                       any[i].t == intersect(spheres[any[i].prim], rays[i], rays[i].tmax));
+      if (!ok && ++failures <= kMaxReported)
+        ADD_FAILURE() << what << " any-hit ray " << i << ": " << any[i].prim << " (t " << any[i].t
+                      << "), float brute " << refs[i].fb.prim;
+    }
   }
 };
 
 /* What each test runs: every builder's tree with the homework's traversal, and every registered
-   traversal and box test on the homework's tree. */
+   traversal of the homework tree, with every box test, on the homework builder's tree. */
 struct Config {
   std::size_t builder;
   const Traversal* traversal;
@@ -72,13 +84,11 @@ std::vector<Config> configs() {
   std::vector<Config> out;
   for (std::size_t b = 0; b < builders().size(); ++b)
     out.push_back({b, &test::recursive(), std::string(builders()[b].name) + " recursive"});
-  for (const std::string_view name : traversal_names()) {
-    for (const std::string_view slab : slab_names()) {
-      const Traversal* t = find_traversal(name, slab);
-      if (t != nullptr && t != &test::recursive())
-        out.push_back({0, t, std::string(builders()[0].name) + " " + t->name + "/" + t->slab});
-    }
-  }
+  for (const Traversal* t : test::lines_of(TreeKind::homework))
+    if (t != &test::recursive())
+      out.push_back({0, t,
+                     std::string(builders()[0].name) + " " + std::string(t->name) + "/" +
+                         std::string(t->slab)});
   return out;
 }
 
@@ -145,13 +155,6 @@ TEST_P(TraverseVsBruteForce, HardRaysMatchBruteForce) {
   }
   EXPECT_LE(ill, total / 1000) << "too many rays excused as ill-conditioned";
   if (ill > 0) std::printf("n=%u: %d of %d rays ill-conditioned\n", GetParam(), ill, total);
-}
-
-TEST(Traversal, RegistryHasTheDefault) {
-  ASSERT_NE(find_traversal(kDefaultTraversal, kDefaultSlab), nullptr);
-  EXPECT_EQ(find_traversal("recursive")->slab, kDefaultSlab);
-  EXPECT_EQ(find_traversal("no such traversal"), nullptr);
-  EXPECT_EQ(find_traversal("recursive", "no such slab"), nullptr);
 }
 
 TEST(Traversal, SpheresInLeafOrderFollowTheLeaves) {
@@ -223,8 +226,9 @@ TEST(Traversal, NearTiesAtBoxFacesAreNotCulled) {
   int a_nearest = 0;
   for (const Config& c : configs()) {
     Comparer cmp{s.spheres, s.trees[c.builder].nodes, false};
+    const std::vector<Hit> hits = test::trace_all(*c.traversal, s.view(c.builder), rays);
     for (std::size_t i = 0; i < rays.size(); ++i) {
-      const Hit hit = c.traversal->trace(s.view(c.builder), rays[i]);
+      const Hit& hit = hits[i];
       cmp.check(rays[i], hit, refs[i], c.name + " ray " + std::to_string(i));
       a_nearest += hit.prim / 2 == i && s.spheres[hit.prim].radius == r;
     }
@@ -236,7 +240,9 @@ TEST(Traversal, NearTiesAtBoxFacesAreNotCulled) {
 
 TEST(Traversal, EmptySceneMisses) {
   for (const Config& c : configs())
-    EXPECT_EQ(c.traversal->trace({}, Ray{{0, 0, 0}, {0, 0, 1}}).prim, kNoHit) << c.name;
+    for (const Query q : kQueries)
+      EXPECT_EQ(trace_one(*c.traversal, SceneView{}, Ray{{0, 0, 0}, {0, 0, 1}}, q).prim, kNoHit)
+          << c.name;
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <limits>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "bvhlab/geom/camera.h"
@@ -16,8 +17,10 @@
 #include "bvhlab/geom/rng.h"
 #include "bvhlab/geom/sphere.h"
 #include "bvhlab/homework/build.h"
+#include "bvhlab/homework/quality.h"
 #include "bvhlab/homework/traverse.h"
 #include "bvhlab/scene/scene.h"
+#include "bvhlab/trace/traversals.h"
 
 namespace bvhlab::test {
 
@@ -52,8 +55,48 @@ struct TestScene {
   }
 };
 
+/* The quality of the homework builder's tree over `spheres`. */
+inline TreeQuality quality_of(std::span<const Sphere> spheres) {
+  const CompleteTree tree = build_tree(*find_builder("homework"), sphere_boxes(spheres));
+  return tree_quality(tree.nodes, spheres_in_leaf_order(tree.nodes, spheres));
+}
+
 inline const Traversal& recursive() {
   return *find_traversal("recursive");
+}
+
+/* Every ray's answer through one registered traversal, as one batch. */
+inline std::vector<Hit> trace_all(const Traversal& t, const TreeView& tree,
+                                  std::span<const Ray> rays, Query query = Query::closest,
+                                  int threads = 1) {
+  std::vector<Hit> hits(rays.size());
+  t.trace(tree, rays, query, hits, threads);
+  return hits;
+}
+
+/* The same through the counting instantiation, each ray's work into `stats`. */
+inline std::vector<Hit> trace_all_counted(const Traversal& t, const TreeView& tree,
+                                          std::span<const Ray> rays, Query query,
+                                          std::vector<TraversalStats>& stats, int threads = 1) {
+  std::vector<Hit> hits(rays.size());
+  stats.assign(rays.size(), {});
+  t.trace_counted(tree, rays, query, hits, stats, threads);
+  return hits;
+}
+
+/* Every registered line of one tree kind, in registry order. */
+inline std::vector<const Traversal*> lines_of(TreeKind kind) {
+  std::vector<const Traversal*> out;
+  for (const Traversal& t : traversals())
+    if (t.tree == kind) out.push_back(&t);
+  return out;
+}
+
+/* A test name of a registry line: "recursive_williams", "packet16_avx512". */
+inline std::string line_name(const Traversal& t) {
+  std::string name(t.name);
+  if (t.takes_slab) (name += '_') += t.slab;
+  return name;
 }
 
 /* Small enough for brute force on every pixel, even under the sanitizers. */

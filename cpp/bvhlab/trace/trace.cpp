@@ -1,25 +1,48 @@
 #include "bvhlab/trace/trace.h"
 
-#include "bvhlab/trace/trace_rays.h"
-
 #include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "bvhlab/trace/primary.h"
 
 namespace bvhlab {
 
-Frame trace_frame(const SceneView& scene, const Camera& camera, const Traversal& traversal,
+Frame trace_frame(const TreeView& tree, const Camera& camera, const Traversal& traversal,
                   int threads) {
-  return trace_frame_with(
-      camera, [&](const Ray& ray) { return traversal.trace(scene, ray); }, threads);
+  return {
+      camera.width, camera.height,
+      primary_hits(camera, threads,
+                   [&](std::span<const Ray> rays, std::span<Hit> hits, std::span<TraversalStats>) {
+                     traversal.trace(tree, rays, Query::closest, hits, 1);
+                   })};
 }
 
-Frame trace_frame_counted(const SceneView& scene, const Camera& camera, const Traversal& traversal,
+Frame trace_frame(const SceneView& tree, const Camera& camera, const Traversal& traversal,
+                  int threads) {
+  return trace_frame(TreeView(tree), camera, traversal, threads);
+}
+
+Frame trace_frame_counted(const TreeView& tree, const Camera& camera, const Traversal& traversal,
                           FrameCost& cost, int threads) {
-  return trace_frame_counted_with(
-      camera, cost,
-      [&](const Ray& ray, TraversalStats& stats) {
-        return traversal.trace_counted(scene, ray, stats);
-      },
-      threads);
+  if (!traversal.counts())
+    throw std::invalid_argument(std::string(traversal.name) + " counts no work");
+  std::vector<TraversalStats> per_pixel;
+  Frame frame{
+      camera.width, camera.height,
+      primary_hits(
+          camera, threads,
+          [&](std::span<const Ray> rays, std::span<Hit> hits, std::span<TraversalStats> stats) {
+            traversal.trace_counted(tree, rays, Query::closest, hits, stats, 1);
+          },
+          &per_pixel)};
+  cost = FrameCost::of(per_pixel);
+  return frame;
+}
+
+Frame trace_frame_counted(const SceneView& tree, const Camera& camera, const Traversal& traversal,
+                          FrameCost& cost, int threads) {
+  return trace_frame_counted(TreeView(tree), camera, traversal, cost, threads);
 }
 
 uint64_t checksum(std::span<const Hit> hits) {

@@ -1,5 +1,6 @@
 #pragma once
-// Tracing an image: one primary ray a pixel, the nearest hit kept, no shading rays.
+// Tracing an image: the camera's primary rays as one batch (primary.h) through a registered
+// traversal (batch.h, found in traversals.h), the nearest hit kept, no shading rays.
 
 #include <cstdint>
 #include <span>
@@ -7,7 +8,8 @@
 
 #include "bvhlab/geom/camera.h"
 #include "bvhlab/geom/hit.h"
-#include "bvhlab/homework/traverse.h"
+#include "bvhlab/trace/batch.h"
+#include "bvhlab/trace/traversals.h"
 
 namespace bvhlab {
 
@@ -34,12 +36,17 @@ struct FrameCost {
   }
 };
 
-/* Traces every pixel with `threads` threads (rows handed out in turn); the same frame whatever
-   the thread count. */
-Frame trace_frame(const SceneView& scene, const Camera& camera, const Traversal& traversal,
+/* Traces every pixel of `tree` (of the traversal's kind) with `threads` threads; the same frame
+   whatever the thread count. */
+Frame trace_frame(const TreeView& tree, const Camera& camera, const Traversal& traversal,
                   int threads = 1);
-/* The same frame through the counting instantiation, with its cost per pixel. */
-Frame trace_frame_counted(const SceneView& scene, const Camera& camera, const Traversal& traversal,
+Frame trace_frame(const SceneView& tree, const Camera& camera, const Traversal& traversal,
+                  int threads = 1);
+/* The same frame through the counting instantiation, with its cost per pixel; the traversal
+   must count (Traversal::counts). */
+Frame trace_frame_counted(const TreeView& tree, const Camera& camera, const Traversal& traversal,
+                          FrameCost& cost, int threads = 1);
+Frame trace_frame_counted(const SceneView& tree, const Camera& camera, const Traversal& traversal,
                           FrameCost& cost, int threads = 1);
 
 /* The image's fingerprint: sum over pixels of (primitive + 1), 0 for a miss. */

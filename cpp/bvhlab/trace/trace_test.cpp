@@ -25,7 +25,7 @@ TEST(TraceFrame, ThreadCountDoesNotChangeTheFrame) {
   EXPECT_GT(hit_pixels(one.hits), 0u);
   for (int y = 0; y < camera.height; ++y) {
     for (int x = 0; x < camera.width; ++x) {
-      const Hit want = recursive().trace(s.view(0), camera.primary_ray(x, y));
+      const Hit want = trace_one(recursive(), s.view(0), camera.primary_ray(x, y));
       const Hit got = one.hits[std::size_t(y) * camera.width + x];
       ASSERT_TRUE(got.prim == want.prim && got.t == want.t) << x << "," << y;
     }
@@ -40,20 +40,12 @@ TEST(TraceFrame, ThreadCountDoesNotChangeTheFrame) {
   }
 }
 
-/* Every registered traversal, with every box test. */
-std::vector<const Traversal*> all_traversals() {
-  std::vector<const Traversal*> out;
-  for (const std::string_view name : traversal_names())
-    for (const std::string_view slab : slab_names()) out.push_back(find_traversal(name, slab));
-  return out;
-}
-
 TEST(TraceFrame, CountedGivesTheSameHitsAndPlausibleStats) {
   for (const uint32_t n : {1u, 2u, 1000u, 4096u}) {
     const test::TestScene s(n);
     const Camera camera = small_camera();
     const std::size_t pixels = std::size_t(camera.width) * camera.height;
-    for (const Traversal* traversal : all_traversals()) {
+    for (const Traversal* traversal : test::lines_of(TreeKind::homework)) {
       ASSERT_NE(traversal, nullptr);
       SCOPED_TRACE(testing::Message() << traversal->name << "/" << traversal->slab << " n=" << n);
       const Frame plain = trace_frame(s.view(0), camera, *traversal);

@@ -1,6 +1,7 @@
 #pragma once
 // A packet of 16 rays in structure-of-arrays form, one SIMD lane a ray (Wald et al. 2001,
-// "Interactive Rendering with Coherent Ray Tracing"); for primary rays, the pixels of a 4x4 tile.
+// "Interactive Rendering with Coherent Ray Tracing"); for primary rays, the pixels of a 4x4 tile
+// (trace/primary.h).
 // Neighbouring primary rays visit mostly the same nodes, so one node test serves the whole tile.
 
 #include <algorithm>
@@ -8,7 +9,6 @@
 #include <cstdint>
 #include <span>
 
-#include "bvhlab/geom/camera.h"
 #include "bvhlab/geom/hit.h"
 #include "bvhlab/geom/ray.h"
 
@@ -47,20 +47,6 @@ struct RayPacket {
       tmax[l] = rays[l].tmax;
     }
     valid &= LaneMask((uint64_t{1} << std::min<std::size_t>(lanes.size(), kPacketSize)) - 1);
-  }
-
-  /* The tile whose top-left pixel is (x0, y0): lane l is pixel (x0 + l % 4, y0 + l / 4), and
-     lanes beyond the image's edge are not valid. */
-  static RayPacket tile(const Camera& camera, int x0, int y0) {
-    Ray lanes[kPacketSize];
-    LaneMask inside = 0;
-    for (int l = 0; l < kPacketSize; ++l) {
-      const int x = x0 + l % kPacketSide, y = y0 + l / kPacketSide;
-      const bool in = x < camera.width && y < camera.height;
-      inside |= in ? LaneMask{1} << l : 0;
-      lanes[l] = camera.primary_ray(in ? x : x0, in ? y : y0);
-    }
-    return RayPacket(lanes, inside);
   }
 };
 

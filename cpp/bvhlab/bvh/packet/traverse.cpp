@@ -1,11 +1,9 @@
 #include "bvhlab/bvh/packet/traverse.h"
 
-#include <array>
 #include <type_traits>
 
 #include "bvhlab/bvh/packet/kernels.h"
-#include "bvhlab/util/parallel.h"
-#include "bvhlab/util/registry.h"
+#include "bvhlab/trace/batch.h"
 
 namespace bvhlab {
 
@@ -66,92 +64,73 @@ inline void trace_packet(const BvhView& bvh, const RayPacket& p, PacketHits& bes
   }
 }
 
-void scalar_fast(const BvhView& b, const RayPacket& p, PacketHits& h) {
-  NoStats none{};
-  trace_packet<PacketScalar>(b, p, h, none);
+void scalar_fast(const BvhView& b, const RayPacket& p, PacketHits& h, NoStats& s) {
+  trace_packet<PacketScalar>(b, p, h, s);
 }
 void scalar_counted(const BvhView& b, const RayPacket& p, PacketHits& h, PacketStats& s) {
   trace_packet<PacketScalar>(b, p, h, s);
 }
 BVHLAB_AVX512 __attribute__((flatten)) void avx512_fast(const BvhView& b, const RayPacket& p,
-                                                        PacketHits& h) {
-  NoStats none{};
-  trace_packet<PacketAvx512>(b, p, h, none);
+                                                        PacketHits& h, NoStats& s) {
+  trace_packet<PacketAvx512>(b, p, h, s);
 }
 BVHLAB_AVX512 __attribute__((flatten)) void avx512_counted(const BvhView& b, const RayPacket& p,
                                                            PacketHits& h, PacketStats& s) {
   trace_packet<PacketAvx512>(b, p, h, s);
 }
 
-constexpr std::array kPacketTraversals{
-    PacketTraversal{"packet16_avx512", cpu_has_avx512, avx512_fast, avx512_counted},
-    PacketTraversal{"packet16_scalar", cpu_has_any, scalar_fast, scalar_counted},
-};
+/* Lanes that hold a ray to trace: those of `lanes` whose interval is not empty. */
+LaneMask lanes_to_trace(std::span<const Ray> lanes) {
+  LaneMask valid = 0;
+  for (std::size_t l = 0; l < lanes.size(); ++l)
+    valid |= lanes[l].tmin <= lanes[l].tmax ? LaneMask{1} << l : 0;
+  return valid;
+}
 
-/* Calls fn(packet, x0, y0) for every 4x4 tile, rows of tiles shared among `threads`. */
-template <class Fn>
-void for_each_tile(const Camera& camera, int threads, Fn&& fn) {
-  const int across = (camera.width + kPacketSide - 1) / kPacketSide;
-  const int down = (camera.height + kPacketSide - 1) / kPacketSide;
-  parallel_for_each(std::size_t(down), threads, [&](std::size_t row) {
-    for (int tx = 0; tx < across; ++tx) {
-      const int x0 = tx * kPacketSide, y0 = int(row) * kPacketSide;
-      fn(RayPacket::tile(camera, x0, y0), x0, y0);
+/* Stats is NoStats on the timed path, PacketStats on the counted one. */
+template <class Stats>
+using PacketFn = void (*)(const BvhView&, const RayPacket&, PacketHits&, Stats&);
+
+/* A batch 16 consecutive rays a packet (the last may be short), chunks of whole packets shared
+   among threads. Any-hit is closest-hit here. Each Stats is its own instantiation, so the timed
+   one copies no counts; `stats` is empty on the timed path. */
+template <class Stats, PacketFn<Stats> trace>
+void packet_batch(const TreeView& tree, std::span<const Ray> rays, std::span<Hit> hits,
+                  std::span<TraversalStats> stats, int threads) {
+  const BvhView& bvh = std::get<BvhView>(tree);
+  for_each_chunk(rays.size(), threads, [&](std::size_t first, std::size_t n) {
+    for (std::size_t i = first; i < first + n; i += kPacketSize) {
+      const std::span<const Ray> lanes =
+          rays.subspan(i, std::min<std::size_t>(kPacketSize, first + n - i));
+      const RayPacket p(lanes, lanes_to_trace(lanes));
+      PacketHits best(p);
+      Stats lane_stats{};
+      trace(bvh, p, best, lane_stats);
+      for (std::size_t l = 0; l < lanes.size(); ++l) {
+        hits[i + l] = best[int(l)];
+        if constexpr (!std::is_same_v<Stats, NoStats>) stats[i + l] = lane_stats.lane[l];
+      }
     }
   });
 }
 
-/* fn(l, i) for each valid lane l of the tile at (x0, y0), i its pixel's index. */
-template <class Fn>
-void for_each_lane(const Camera& camera, const RayPacket& p, int x0, int y0, Fn&& fn) {
-  for (LaneMask m = p.valid; m != 0; m &= m - 1) {
-    const int l = __builtin_ctz(m);
-    fn(l, std::size_t(y0 + l / kPacketSide) * camera.width + std::size_t(x0 + l % kPacketSide));
-  }
-}
-
 }  // namespace
 
-std::span<const PacketTraversal> packet_traversals() {
-  return kPacketTraversals;
+void trace_packet16_avx512(const TreeView& t, std::span<const Ray> r, Query, std::span<Hit> h,
+                           int threads) {
+  packet_batch<NoStats, avx512_fast>(t, r, h, {}, threads);
 }
-
-const PacketTraversal* find_packet_traversal(std::string_view name) {
-  return find_named(packet_traversals(), name);
+void count_packet16_avx512(const TreeView& t, std::span<const Ray> r, Query, std::span<Hit> h,
+                           std::span<TraversalStats> s, int threads) {
+  packet_batch<PacketStats, avx512_counted>(t, r, h, s, threads);
 }
-
-const PacketTraversal& fastest_packet_traversal() {
-  return first_supported(packet_traversals());
+void trace_packet16_scalar(const TreeView& t, std::span<const Ray> r, Query, std::span<Hit> h,
+                           int threads) {
+  packet_batch<NoStats, scalar_fast>(t, r, h, {}, threads);
 }
-
-Frame trace_frame_packets(const BvhView& bvh, const Camera& camera, const PacketTraversal& t,
-                          int threads) {
-  Frame frame{camera.width, camera.height,
-              std::vector<Hit>(std::size_t(camera.width) * camera.height)};
-  for_each_tile(camera, threads, [&](const RayPacket& p, int x0, int y0) {
-    PacketHits hits(p);
-    t.trace(bvh, p, hits);
-    for_each_lane(camera, p, x0, y0, [&](int l, std::size_t i) { frame.hits[i] = hits[l]; });
-  });
-  return frame;
-}
-
-Frame trace_frame_packets_counted(const BvhView& bvh, const Camera& camera,
-                                  const PacketTraversal& t, FrameCost& cost, int threads) {
-  const std::size_t pixels = std::size_t(camera.width) * camera.height;
-  Frame frame{camera.width, camera.height, std::vector<Hit>(pixels)};
-  std::vector<TraversalStats> per_pixel(pixels);
-  for_each_tile(camera, threads, [&](const RayPacket& p, int x0, int y0) {
-    PacketHits hits(p);
-    PacketStats stats;
-    t.trace_counted(bvh, p, hits, stats);
-    for_each_lane(camera, p, x0, y0, [&](int l, std::size_t i) {
-      frame.hits[i] = hits[l];
-      per_pixel[i] = stats.lane[l];
-    });
-  });
-  cost = FrameCost::of(per_pixel);
-  return frame;
+void count_packet16_scalar(const TreeView& t, std::span<const Ray> r, Query, std::span<Hit> h,
+                           std::span<TraversalStats> s, int threads) {
+  packet_batch<PacketStats, scalar_counted>(t, r, h, s, threads);
 }
 
 }  // namespace bvhlab

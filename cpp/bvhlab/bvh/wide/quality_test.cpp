@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <initializer_list>
+
 #include "bvhlab/testing/bvh_testing.h"
 #include "bvhlab/testing/testing.h"
 
@@ -22,18 +25,44 @@ TEST(EmbreeScaleSah, OneLeafCostsTheRootAndItsBlocks) {
   EXPECT_EQ(embree_scale_sah(WideBvh{}), 0.0);
 }
 
-// Sixteen spheres in leaves of one: a root of up to eight lanes, each a leaf or a node of leaves.
-TEST(EmbreeScaleSah, SumsEveryChildsAreaOverTheRoots) {
-  const WideBvh w = wide_tree(16, 1);
-  Aabb root = Aabb::empty();
-  for (int lane = 0; lane < kWidth; ++lane)
-    if (w.nodes[0].used(lane)) root = merge(root, w.nodes[0].box(lane));
-  double sum = root.half_area();
-  for (const WideNode& node : w.nodes)
-    for (int lane = 0; lane < kWidth; ++lane)
-      if (node.used(lane)) sum += node.box(lane).half_area();  // one block or one node each
-  EXPECT_NEAR(embree_scale_sah(w), sum / root.half_area(), 1e-9);
-  EXPECT_GT(embree_scale_sah(w), 1.0 + 16.0 / 16);  // more than the root and any one sphere
+/* A wide node whose lanes are `children`: a leaf of `count` primitives, or (count 0) the node
+   `ref`. */
+struct Child {
+  Aabb box;
+  uint32_t ref, count;
+};
+WideNode wide_node(std::initializer_list<Child> children) {
+  WideNode node;
+  for (int lane = 0; lane < kWidth; ++lane) {
+    for (int row = 0; row < 6; ++row) node.bounds[row][lane] = row < 3 ? INFINITY : -INFINITY;
+    node.ref[lane] = WideNode::kEmptyLane;
+    node.count[lane] = 0;
+  }
+  int lane = 0;
+  for (const Child& c : children) {
+    for (int a = 0; a < 3; ++a)
+      node.bounds[a][lane] = c.box.lo[a], node.bounds[a + 3][lane] = c.box.hi[a];
+    node.ref[lane] = c.ref;
+    node.count[lane++] = c.count;
+  }
+  return node;
+}
+
+// By hand: a root over [0,3]x[0,1]x[0,1] (half area 3 + 1 + 3 = 7) with a leaf of 3 spheres in
+// [0,1]^3 (half area 3, one block) and a node in [1,3]x[0,1]x[0,1] (half area 5) holding a leaf
+// of 9 in [1,2]x[0,1]^2 (3, two blocks) and a leaf of 8 in [2,3]x[0,1]^2 (3, one block):
+// (7 + 3 + 5 + 2 * 3 + 3) / 7.
+TEST(EmbreeScaleSah, HandBuiltTree) {
+  WideBvh w;
+  w.nodes.push_back(wide_node({{{{0, 0, 0}, {1, 1, 1}}, 0, 3}, {{{1, 0, 0}, {3, 1, 1}}, 1, 0}}));
+  w.nodes.push_back(wide_node({{{{1, 0, 0}, {2, 1, 1}}, 3, 9}, {{{2, 0, 0}, {3, 1, 1}}, 12, 8}}));
+  w.prim_ids.resize(20);
+  EXPECT_DOUBLE_EQ(embree_scale_sah(w), (7.0 + 3 + 5 + 2 * 3 + 3) / 7);
+  // Doubling every length leaves the cost alone: it is a ratio of areas.
+  for (WideNode& node : w.nodes)
+    for (auto& row : node.bounds)
+      for (float& x : row) x *= 2;
+  EXPECT_DOUBLE_EQ(embree_scale_sah(w), (7.0 + 3 + 5 + 2 * 3 + 3) / 7);
 }
 
 }  // namespace

@@ -1,12 +1,11 @@
 #include "bvhlab/bvh/wide/traverse.h"
 
-#include <array>
 #include <type_traits>
 
 #include "bvhlab/bvh/traverse.h"
 #include "bvhlab/bvh/wide/kernels.h"
 #include "bvhlab/homework/traverse.h"
-#include "bvhlab/util/registry.h"
+#include "bvhlab/trace/batch.h"
 
 namespace bvhlab {
 
@@ -30,7 +29,7 @@ inline void sort_by_entry(int k, float* dist, uint32_t* lanes) {
 
 /* The loop, shared by every node test; each entry point below flattens it into its own
    instruction set, so the kernel inlines. */
-template <class Kernel, class Stats>
+template <class Kernel, Query query, class Stats>
 inline Hit trace_wide(const WideView& w, const Ray& ray, Stats& stats) {
   if (w.nodes.empty()) return {};
   Hit best{ray.tmax, kNoHit};
@@ -59,8 +58,9 @@ inline Hit trace_wide(const WideView& w, const Ray& ray, Stats& stats) {
         continue;
       }
       ++stats.nodes_visited;
-      test_bvh_leaf(w.prim_ids, w.leaf_spheres, node.ref[lanes[0]], node.count[lanes[0]], ray, best,
-                    stats);
+      if (test_bvh_leaf<query>(w.prim_ids, w.leaf_spheres, node.ref[lanes[0]], node.count[lanes[0]],
+                               ray, best, stats))
+        return best;
     }
     for (;;) {
       if (size == 0) return best;
@@ -71,53 +71,83 @@ inline Hit trace_wide(const WideView& w, const Ray& ray, Stats& stats) {
         break;
       }
       ++stats.nodes_visited;
-      test_bvh_leaf(w.prim_ids, w.leaf_spheres, p.ref, p.count, ray, best, stats);
+      if (test_bvh_leaf<query>(w.prim_ids, w.leaf_spheres, p.ref, p.count, ray, best, stats))
+        return best;
     }
   }
 }
 
-Hit scalar_fast(const WideView& w, const Ray& r) {
-  NoStats none{};
-  return trace_wide<WideScalar>(w, r, none);
+/* A chunk of rays; `stats` is null on the timed path. Each entry point below flattens this into
+   its own instruction set, so the kernel and the traversal inline into the loops. */
+template <class Kernel, Query query>
+inline void wide_rays_for(const WideView& w, std::span<const Ray> rays, Hit* hits,
+                          TraversalStats* stats) {
+  if (stats == nullptr) {
+    NoStats none{};
+    for (std::size_t i = 0; i < rays.size(); ++i)
+      hits[i] = trace_wide<Kernel, query>(w, rays[i], none);
+  } else {
+    for (std::size_t i = 0; i < rays.size(); ++i)
+      hits[i] = trace_wide<Kernel, query>(w, rays[i], stats[i]);
+  }
 }
-Hit scalar_counted(const WideView& w, const Ray& r, TraversalStats& s) {
-  return trace_wide<WideScalar>(w, r, s);
-}
-BVHLAB_AVX2 __attribute__((flatten)) Hit avx2_fast(const WideView& w, const Ray& r) {
-  NoStats none{};
-  return trace_wide<WideAvx2>(w, r, none);
-}
-BVHLAB_AVX2 __attribute__((flatten)) Hit avx2_counted(const WideView& w, const Ray& r,
-                                                      TraversalStats& s) {
-  return trace_wide<WideAvx2>(w, r, s);
-}
-BVHLAB_AVX512 __attribute__((flatten)) Hit avx512_fast(const WideView& w, const Ray& r) {
-  NoStats none{};
-  return trace_wide<WideAvx512>(w, r, none);
-}
-BVHLAB_AVX512 __attribute__((flatten)) Hit avx512_counted(const WideView& w, const Ray& r,
-                                                          TraversalStats& s) {
-  return trace_wide<WideAvx512>(w, r, s);
+template <class Kernel>
+inline void wide_rays(const WideView& w, std::span<const Ray> rays, Query query, Hit* hits,
+                      TraversalStats* stats) {
+  if (query == Query::closest) return wide_rays_for<Kernel, Query::closest>(w, rays, hits, stats);
+  wide_rays_for<Kernel, Query::any>(w, rays, hits, stats);
 }
 
-constexpr std::array kWideTraversals{
-    WideTraversal{"wide8_avx512", cpu_has_avx512, avx512_fast, avx512_counted},
-    WideTraversal{"wide8_avx2", cpu_has_avx2, avx2_fast, avx2_counted},
-    WideTraversal{"wide8_scalar", cpu_has_any, scalar_fast, scalar_counted},
-};
+using WideRaysFn = void (*)(const WideView&, std::span<const Ray>, Query, Hit*, TraversalStats*);
+
+void scalar_rays(const WideView& w, std::span<const Ray> r, Query q, Hit* h, TraversalStats* s) {
+  wide_rays<WideScalar>(w, r, q, h, s);
+}
+BVHLAB_AVX2 __attribute__((flatten)) void avx2_rays(const WideView& w, std::span<const Ray> r,
+                                                    Query q, Hit* h, TraversalStats* s) {
+  wide_rays<WideAvx2>(w, r, q, h, s);
+}
+BVHLAB_AVX512 __attribute__((flatten)) void avx512_rays(const WideView& w, std::span<const Ray> r,
+                                                        Query q, Hit* h, TraversalStats* s) {
+  wide_rays<WideAvx512>(w, r, q, h, s);
+}
+
+/* A batch in chunks, one call of the kernel's loop a chunk. */
+template <WideRaysFn rays_fn>
+void wide_batch(const TreeView& tree, std::span<const Ray> rays, Query query, std::span<Hit> hits,
+                TraversalStats* stats, int threads) {
+  const WideView& w = std::get<WideView>(tree);
+  for_each_chunk(rays.size(), threads, [&](std::size_t first, std::size_t n) {
+    rays_fn(w, rays.subspan(first, n), query, hits.data() + first,
+            stats != nullptr ? stats + first : nullptr);
+  });
+}
 
 }  // namespace
 
-std::span<const WideTraversal> wide_traversals() {
-  return kWideTraversals;
+void trace_wide8_avx512(const TreeView& t, std::span<const Ray> r, Query q, std::span<Hit> h,
+                        int threads) {
+  wide_batch<avx512_rays>(t, r, q, h, nullptr, threads);
 }
-
-const WideTraversal* find_wide_traversal(std::string_view name) {
-  return find_named(wide_traversals(), name);
+void count_wide8_avx512(const TreeView& t, std::span<const Ray> r, Query q, std::span<Hit> h,
+                        std::span<TraversalStats> s, int threads) {
+  wide_batch<avx512_rays>(t, r, q, h, s.data(), threads);
 }
-
-const WideTraversal& fastest_wide_traversal() {
-  return first_supported(wide_traversals());
+void trace_wide8_avx2(const TreeView& t, std::span<const Ray> r, Query q, std::span<Hit> h,
+                      int threads) {
+  wide_batch<avx2_rays>(t, r, q, h, nullptr, threads);
+}
+void count_wide8_avx2(const TreeView& t, std::span<const Ray> r, Query q, std::span<Hit> h,
+                      std::span<TraversalStats> s, int threads) {
+  wide_batch<avx2_rays>(t, r, q, h, s.data(), threads);
+}
+void trace_wide8_scalar(const TreeView& t, std::span<const Ray> r, Query q, std::span<Hit> h,
+                        int threads) {
+  wide_batch<scalar_rays>(t, r, q, h, nullptr, threads);
+}
+void count_wide8_scalar(const TreeView& t, std::span<const Ray> r, Query q, std::span<Hit> h,
+                        std::span<TraversalStats> s, int threads) {
+  wide_batch<scalar_rays>(t, r, q, h, s.data(), threads);
 }
 
 }  // namespace bvhlab

@@ -2,17 +2,20 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <ostream>
 #include <string>
 #include <vector>
 
 #include "bvhlab/bvh/wide/kernels.h"
-#include "bvhlab/bvh/wide/traverse.h"
+#include "bvhlab/geom/reference.h"
 #include "bvhlab/geom/slab.h"
 #include "bvhlab/testing/bvh_testing.h"
 #include "bvhlab/testing/testing.h"
+#include "bvhlab/util/cpu_features.h"
 
 namespace bvhlab {
 namespace {
@@ -100,50 +103,124 @@ void random_lane(SplitMix64& rng, WideNode& node, int lane) {
   node.ref[lane] = 0;
 }
 
-// Every node test answers as SlabWilliams does for each lane's box, bit for bit, including rays
-// with +0 and -0 components from origins on the boxes' planes (the 0 * inf = NaN cases).
-TEST(WideKernels, MatchTheScalarWilliamsTest) {
+/* A node test and whether this CPU can run it. */
+struct WideKernel {
+  const char* name;
+  bool (*supported)();
+  int (*test)(const WideNode&, const WideRay&, float tmin, float tmax, float* dist,
+              uint32_t* lanes);
+};
+
+void PrintTo(const WideKernel& kernel, std::ostream* out) {
+  *out << kernel.name;
+}
+
+class WideKernels : public testing::TestWithParam<WideKernel> {
+ protected:
+  void SetUp() override {
+    if (!GetParam().supported())
+      GTEST_SKIP() << "this CPU lacks the instructions of the " << GetParam().name << " kernel";
+  }
+};
+
+INSTANTIATE_TEST_SUITE_P(InstructionSets, WideKernels,
+                         testing::Values(WideKernel{"scalar", cpu_has_any, WideScalar::test},
+                                         WideKernel{"avx2", cpu_has_avx2, WideAvx2::test},
+                                         WideKernel{"avx512", cpu_has_avx512, WideAvx512::test}),
+                         [](const testing::TestParamInfo<WideKernel>& info) {
+                           return std::string(info.param.name);
+                         });
+
+/* A node with random lanes (lane 0 always used) and a ray at it; every other ray is parallel to
+   an axis from an origin on some of a used lane's planes (the 0 * inf = NaN cases). */
+struct NodeAndRay {
+  WideNode node{};
+  Ray ray;
+};
+NodeAndRay random_node_and_ray(SplitMix64& rng, int trial) {
+  NodeAndRay c;
+  WideNode& node = c.node;
+  for (int lane = 0; lane < kWidth; ++lane) random_lane(rng, node, lane);
+  node.ref[0] = 0;
+  for (int a = 0; a < 3; ++a) node.bounds[a][0] = 0.25f, node.bounds[a + 3][0] = 0.75f;
+  c.ray = {test::uniform_point(rng, -1, 2), test::random_direction(rng)};
+  if (trial % 2 == 0) {
+    c.ray.dir = test::axis_direction(rng, int(rng.next() % 3), rng.next() % 2 ? 1.0f : -1.0f);
+    int lane = int(rng.next() % kWidth);
+    while (!node.used(lane)) lane = (lane + 1) % kWidth;  // an unused lane's planes are infinite
+    for (int a = 0; a < 3; ++a)
+      if (rng.next() % 2 == 0) c.ray.origin[a] = node.bounds[a + 3 * int(rng.next() % 2)][lane];
+  }
+  if (trial % 5 == 0) c.ray.tmax = test::uniform(rng, 0, 2);
+  return c;
+}
+
+/* The hit lanes and their entries, in lane order, as the kernel returns them. */
+struct LaneHits {
+  std::vector<uint32_t> lanes;
+  std::vector<float> entries;
+};
+LaneHits run(const WideKernel& kernel, const NodeAndRay& c) {
+  const RayInv inv(c.ray);
+  float dist[kWidth];
+  uint32_t lanes[kWidth];
+  const int k = kernel.test(c.node, WideRay(inv), c.ray.tmin, c.ray.tmax, dist, lanes);
+  EXPECT_TRUE(k >= 0 && k <= kWidth);
+  return {{lanes, lanes + k}, {dist, dist + k}};
+}
+
+// Every lane against the closed box's entry in double precision, dividing by the direction
+// (reference.h): the same hits and entries to float precision, except where the double interval
+// is within 1e-5 of empty (a grazing ray, which rounding may decide either way); unused lanes
+// never.
+TEST_P(WideKernels, AgreeWithTheDoublePrecisionBoxEntry) {
+  SplitMix64 rng(11);
+  int decided = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const NodeAndRay c = random_node_and_ray(rng, trial);
+    const LaneHits got = run(GetParam(), c);
+    for (std::size_t i = 0; i < got.lanes.size(); ++i) {
+      ASSERT_LT(got.lanes[i], uint32_t(kWidth)) << "trial " << trial;
+      ASSERT_TRUE(c.node.used(int(got.lanes[i]))) << "trial " << trial << ": an unused lane hit";
+      if (i > 0) {
+        ASSERT_LT(got.lanes[i - 1], got.lanes[i]) << "trial " << trial;
+      }
+    }
+    for (int lane = 0; lane < kWidth; ++lane) {
+      if (!c.node.used(lane)) continue;
+      const RefBoxEntry want = box_entry_double(c.node.box(lane), c.ray, c.ray.tmin, c.ray.tmax);
+      if (std::abs(want.hi - want.lo) < 1e-5) continue;
+      ++decided;
+      const auto at = std::find(got.lanes.begin(), got.lanes.end(), uint32_t(lane));
+      const bool hit = at != got.lanes.end();
+      ASSERT_EQ(hit, want.entry != kInfD) << "trial " << trial << " lane " << lane;
+      if (hit) {
+        const double entry = got.entries[std::size_t(at - got.lanes.begin())];
+        ASSERT_NEAR(entry, want.entry, 1e-5 * (1 + std::abs(want.entry)))
+            << "trial " << trial << " lane " << lane;
+      }
+    }
+  }
+  EXPECT_GT(decided, 4000 * 6);  // nearly every used lane was checked
+}
+
+// The design promise: each SIMD kernel returns what the scalar Williams test (slab.h) gives
+// each lane's box, bit for bit, so that every traversal finds the same hit and t.
+TEST_P(WideKernels, MatchTheScalarWilliamsTestBitForBit) {
   SplitMix64 rng(7);
   for (int trial = 0; trial < 4000; ++trial) {
-    WideNode node{};
-    for (int lane = 0; lane < kWidth; ++lane) random_lane(rng, node, lane);
-    node.ref[0] = 0;  // lane 0 is always used
-    for (int a = 0; a < 3; ++a) node.bounds[a][0] = 0.25f, node.bounds[a + 3][0] = 0.75f;
-    Ray ray{test::uniform_point(rng, -1, 2), test::random_direction(rng)};
-    if (trial % 2 == 0) {
-      ray.dir = test::axis_direction(rng, int(rng.next() % 3), rng.next() % 2 ? 1.0f : -1.0f);
-      int lane = int(rng.next() % kWidth);
-      while (!node.used(lane)) lane = (lane + 1) % kWidth;  // an origin on an unused lane's
-      for (int a = 0; a < 3; ++a)                           // planes would be infinite
-        if (rng.next() % 2 == 0) ray.origin[a] = node.bounds[a + 3 * int(rng.next() % 2)][lane];
-    }
-    if (trial % 5 == 0) ray.tmax = test::uniform(rng, 0, 2);
-    const RayInv inv(ray);
-    const WideRay wr(inv);
-    std::vector<float> want_dist;
-    std::vector<uint32_t> want_lane;
+    const NodeAndRay c = random_node_and_ray(rng, trial);
+    const RayInv inv(c.ray);
+    LaneHits want;
     for (int lane = 0; lane < kWidth; ++lane) {
-      const float e = SlabWilliams::entry(node.box(lane), inv, ray.tmin, ray.tmax);
-      if (e != kMissed) want_dist.push_back(e), want_lane.push_back(uint32_t(lane));
-      // An unused lane must miss whatever the ray.
-      if (!node.used(lane)) {
-        ASSERT_EQ(e, kMissed);
-      }
+      const float e = SlabWilliams::entry(c.node.box(lane), inv, c.ray.tmin, c.ray.tmax);
+      if (e != kMissed) want.lanes.push_back(uint32_t(lane)), want.entries.push_back(e);
     }
-    const auto check = [&](const char* name, auto test) {
-      float dist[kWidth];
-      uint32_t lanes[kWidth];
-      const int k = test(node, wr, ray.tmin, ray.tmax, dist, lanes);
-      ASSERT_EQ(std::size_t(k), want_dist.size()) << name << " trial " << trial;
-      for (int i = 0; i < k; ++i) {
-        ASSERT_EQ(lanes[i], want_lane[i]) << name << " trial " << trial;
-        ASSERT_EQ(std::bit_cast<uint32_t>(dist[i]), std::bit_cast<uint32_t>(want_dist[i]))
-            << name << " trial " << trial;
-      }
-    };
-    check("scalar", WideScalar::test);
-    if (find_wide_traversal("wide8_avx2")->supported()) check("avx2", WideAvx2::test);
-    if (find_wide_traversal("wide8_avx512")->supported()) check("avx512", WideAvx512::test);
+    const LaneHits got = run(GetParam(), c);
+    ASSERT_EQ(got.lanes, want.lanes) << "trial " << trial;
+    for (std::size_t i = 0; i < got.entries.size(); ++i)
+      ASSERT_EQ(std::bit_cast<uint32_t>(got.entries[i]), std::bit_cast<uint32_t>(want.entries[i]))
+          << "trial " << trial;
   }
 }
 

@@ -1,0 +1,1 @@
+"""The homework's claims as hypotheses, each judged from the results' DataFrames."""

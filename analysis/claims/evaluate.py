@@ -1,0 +1,14 @@
+"""Every claim of the homework, in the order the report lists them."""
+from __future__ import annotations
+
+from analysis.claims.build import claim_a, claim_b, claim_c, claim_h
+from analysis.claims.claim import Claim, Frames
+from analysis.claims.structure import claim_i
+from analysis.claims.trace import claim_d, claim_e, claim_f, claim_g
+from analysis.load.registries import Registries
+
+
+def evaluate(frames: Frames, registries: Registries | None) -> list[Claim]:
+    """registries: as the results recorded them (None when no results file is present)."""
+    return [claim_a(frames), claim_b(frames), claim_c(frames), claim_d(frames), claim_e(frames),
+            claim_f(frames), claim_g(frames), claim_h(frames), claim_i(frames, registries)]

@@ -1,0 +1,138 @@
+"""load.benchmark_file: tidy rows from Google Benchmark JSON; one-line LoadErrors naming the file."""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from analysis.conftest import EXPERIMENTS, QUICK, TINY
+from analysis.load.benchmark_file import load_file
+from analysis.load.errors import LoadError
+from analysis.load.names import parse_name
+
+
+def test_parse_name_drops_manual_time_and_makes_numbers():
+    family, fields = parse_name("BM_Build/builder:homework/cutoff:8/mode:cold/n:100000/manual_time")
+    assert family == "BM_Build"
+    assert fields == {"builder": "homework", "cutoff": 8, "mode": "cold", "n": 100000}
+    assert parse_name("BM_SlabBatch/slab:williams/hit_rate:50") == \
+        ("BM_SlabBatch", {"slab": "williams", "hit_rate": 50})
+
+
+def test_one_row_per_repetition_in_seconds_with_context():
+    loaded = load_file(TINY / "partition_vs_sort.json")
+    df = loaded.frame
+    assert len(df) == 6  # the aggregate row is left out
+    assert set(df["builder"]) == {"homework", "sort"}
+    assert df["n"].dtype.kind == "i" and df["cutoff"].dtype.kind == "i"
+    home = df[df["builder"] == "homework"].sort_values("repetition")
+    assert list(home["seconds"]) == pytest.approx([4e-3, 1e-3, 2e-3])
+    assert set(df["experiment"]) == {"partition_vs_sort"}
+    assert set(df["git_commit"]) == {"0" * 40}
+    assert set(df["name"]) == {"BM_Build/builder:homework/cutoff:8/mode:warm/n:1000",
+                               "BM_Build/builder:sort/cutoff:8/mode:warm/n:1000"}
+
+
+def test_time_units_are_normalised():
+    df = load_file(TINY / "homework_table.json").frame
+    build = df[(df["family"] == "BM_Build") & (df["n"] == 1)].sort_values("repetition")
+    assert list(build["seconds"]) == pytest.approx([3e-6, 1e-6, 2e-6])
+    trace = df[(df["family"] == "BM_Trace") & (df["n"] == 10)].sort_values("repetition")
+    assert list(trace["seconds"]) == pytest.approx([1.5, 1.0, 2.0])
+    assert set(trace["rays"]) == {262144.0}
+
+
+def _write(path: Path, text: str) -> Path:
+    path.write_text(text)
+    return path
+
+
+def _one_line(err: LoadError, path: Path) -> str:
+    msg = str(err)
+    assert "\n" not in msg and str(path) in msg
+    return msg
+
+
+def test_truncated_json(tmp_path):
+    text = (QUICK / "split_axis.json").read_text()
+    p = _write(tmp_path / "split_axis.json", text[: len(text) // 2])
+    with pytest.raises(LoadError) as e:
+        load_file(p)
+    assert "not valid JSON" in _one_line(e.value, p)
+
+
+def test_json_from_another_tool(tmp_path):
+    p = _write(tmp_path / "x.json", json.dumps({"context": {"host_name": "h"}, "benchmarks": []}))
+    with pytest.raises(LoadError) as e:
+        load_file(p)
+    assert "another tool" in _one_line(e.value, p)
+    p = _write(tmp_path / "y.json", json.dumps([1, 2, 3]))
+    with pytest.raises(LoadError) as e:
+        load_file(p)
+    _one_line(e.value, p)
+
+
+def test_schema_and_profile_are_checked(tmp_path):
+    data = json.loads((TINY / "partition_vs_sort.json").read_text())
+    data["context"]["bvhlab_schema"] = "2"
+    p = _write(tmp_path / "partition_vs_sort.json", json.dumps(data))
+    with pytest.raises(LoadError, match="bvhlab_schema"):
+        load_file(p)
+    with pytest.raises(LoadError, match="profile"):
+        load_file(TINY / "partition_vs_sort.json", profile="full")
+
+
+def test_missing_benchmark_the_analysis_needs_is_named(tmp_path):
+    data = json.loads((TINY / "partition_vs_sort.json").read_text())
+    data["benchmarks"] = [b for b in data["benchmarks"] if "builder:sort/" not in b["run_name"]]
+    p = _write(tmp_path / "partition_vs_sort.json", json.dumps(data))
+    with pytest.raises(LoadError) as e:
+        load_file(p)
+    assert "benchmark BM_Build/builder:sort missing" in _one_line(e.value, p)
+
+
+def test_missing_repetition_is_named(tmp_path):
+    data = json.loads((TINY / "partition_vs_sort.json").read_text())
+    data["benchmarks"] = data["benchmarks"][1:]
+    p = _write(tmp_path / "partition_vs_sort.json", json.dumps(data))
+    with pytest.raises(LoadError, match="2 of 3 repetitions"):
+        load_file(p)
+
+
+def test_file_named_for_another_experiment(tmp_path):
+    p = _write(tmp_path / "traversal.json", (TINY / "partition_vs_sort.json").read_text())
+    with pytest.raises(LoadError, match="holds experiment 'partition_vs_sort'"):
+        load_file(p, experiment="traversal")
+
+
+def test_registries_are_read_in_order():
+    loaded = load_file(TINY / "partition_vs_sort.json")
+    assert loaded.registries.builders[:3] == ("homework", "nth_element", "sort")
+    assert "williams" in loaded.registries.slabs and "uniform" in loaded.registries.scene_families
+
+
+@pytest.mark.parametrize("key", ["bvhlab_builders", "bvhlab_bvh_builders", "bvhlab_traversals",
+                                 "bvhlab_slabs", "bvhlab_scene_families"])
+def test_a_missing_registry_is_one_line_naming_file_and_key(tmp_path, key):
+    data = json.loads((TINY / "partition_vs_sort.json").read_text())
+    del data["context"][key]
+    p = _write(tmp_path / "partition_vs_sort.json", json.dumps(data))
+    with pytest.raises(LoadError) as e:
+        load_file(p)
+    assert f"context lacks {key}" in _one_line(e.value, p)
+
+
+def test_a_malformed_registry_is_named(tmp_path):
+    data = json.loads((TINY / "partition_vs_sort.json").read_text())
+    data["context"]["bvhlab_slabs"] = "williams, smits"
+    p = _write(tmp_path / "partition_vs_sort.json", json.dumps(data))
+    with pytest.raises(LoadError, match="bvhlab_slabs must be comma-separated names"):
+        load_file(p)
+
+
+def test_grid_is_checked_only_when_asked(tmp_path):
+    """The tiny fixture holds one N of partition_vs_sort's three: fine alone, not against the file."""
+    load_file(TINY / "partition_vs_sort.json")
+    with pytest.raises(LoadError, match="missing"):
+        load_file(TINY / "partition_vs_sort.json", grids=EXPERIMENTS)

@@ -1,0 +1,88 @@
+"""Section 3's experiments beyond the homework: Embree alongside, today's trees, every core,
+scene families and break-even. Each a figure, a table of medians with 95% intervals and a
+generated verdict (and, where the project set speed goals, a checklist of them met or missed)."""
+from __future__ import annotations
+
+from analysis.claims.claim import Claim
+from analysis.figures import break_even as fig_break_even
+from analysis.figures import embree as fig_embree
+from analysis.figures import modern_trees as fig_modern_trees
+from analysis.figures import threads as fig_threads
+from analysis.report.inputs import Inputs
+from analysis.report.part import Part
+from analysis.stats import goals
+from analysis.tables import break_even as table_break_even
+from analysis.tables import embree as table_embree
+from analysis.tables import modern_trees as table_modern_trees
+from analysis.tables import threads as table_threads
+
+
+def _show(part: Part, table_mod, fig_mod, t, caption: str) -> list[str]:
+    link = part.figure(fig_mod.NAME, fig_mod.figure(t))
+    return [f"![{caption}]({link})", "", part.table(table_mod.NAME, table_mod.markdown(t))]
+
+
+def embree(inp: Inputs, claims: dict[str, Claim], part: Part) -> list[str]:
+    modern = inp.ours.frame("modern_trees")
+    t = table_embree.table(inp.ours.frame("embree"), modern)
+    with_modern = ("" if modern is None else " Rows from modern_trees (its builders' build + "
+                   "collapse to 8-wide nodes, its fastest tree's trace) come from another run on "
+                   "the same machine, one thread each, at the N both runs measured.")
+    return ["Intel Embree 3 (Debian's libembree) on the same scene and rays in the same binary "
+            "and run, one thread: each bvhlab configuration as a ratio to Embree, builds to its "
+            "medium-quality build, traces to its fastest mode at that N (single rays "
+            "`rtcIntersect1` or 16-ray packets `rtcIntersect16`). Image agreement: the share of "
+            "pixels whose hit sphere is Embree's." + with_modern, "",
+            *_show(part, table_embree, fig_embree, t, "bvhlab against Embree"), "",
+            "**Speed goals against Embree**:", "",
+            goals.checklist(table_embree.goals_of(t))]
+
+
+def modern_trees(inp: Inputs, claims: dict[str, Claim], part: Part) -> list[str]:
+    t = table_modern_trees.table(inp.ours.frame("modern_trees"))
+    leaves = sorted({int(v) for v in t.loc[t["builder"] != "homework", "leaf"]})
+    return [f"Binned SAH, full-sweep SAH and LBVH (Morton codes) with leaves of up to "
+            f"{' or '.join(map(str, leaves))} spheres beside the homework tree; each traced by a "
+            "binary stack traversal, by 4x4 ray packets down the binary tree (AVX-512 where the "
+            "CPU has it, and a portable loop over the lanes) and, collapsed to 8-wide nodes, by "
+            "the 8-wide node tests (AVX-512, AVX2, scalar). SAH cost and EPO "
+            "(Aila et al. 2013; ± its sampling standard error) are the trees' own; the collapse "
+            "keeps the leaves, so they are the same for both forms.", "",
+            *_show(part, table_modern_trees, fig_modern_trees, t, "Today's trees"), "",
+            f"**Do SAH and EPO rank the trees as their trace times do?** "
+            f"{table_modern_trees.verdict(t)}"]
+
+
+def threads(inp: Inputs, claims: dict[str, Claim], part: Part) -> list[str]:
+    t = table_threads.table(inp.ours.frame("threads"))
+    return ["The homework's build (warm, breakpoint 8) and its traces, and the binned-SAH "
+            "tree's trace by 4x4 ray packets, on 1 and 2 threads (std::thread): the same tree "
+            "and the same image for any thread count. "
+            "Speedup = one thread's median ÷ T threads' median, with a bootstrap interval.", "",
+            *_show(part, table_threads, fig_threads, t, "Speedup over one thread"), "",
+            f"**Verdict**: {table_threads.verdict(t)}", "",
+            "**Speed goal**:", "", goals.checklist(table_threads.goals_of(t))]
+
+
+def break_even(inp: Inputs, claims: dict[str, Claim], part: Part) -> list[str]:
+    t = table_break_even.table(inp.ours.frame("scene_families"),
+                               inp.ours.registries("scene_families").scene_families)
+    c = claims["i"]
+    return ["The homework tree against better builders on each scene family: cold builds (from "
+            "the spheres' boxes to the traceable structure) and one image of primary rays (1 "
+            "spp) at each builder's fastest traversal. Break-even k* = (B_x − B_homework) / "
+            "(T_homework − T_x) images; *never* when x does not trace faster, *0* when it builds "
+            "faster too. The totals B + k·T are a model: k samples per pixel as k images of "
+            "primary rays, each costing one.", "",
+            *_show(part, table_break_even, fig_break_even, t,
+                   "Total time against samples per pixel"), "",
+            f"**Verdict**: {table_break_even.verdict(t)}", "",
+            f"**Verdict on (i), \"{c.hypothesis}\"**: *{c.verdict}*. {c.sentence}"]
+
+
+SECTIONS = [
+    ("Embree alongside", "embree", embree),
+    ("Today's trees", "modern_trees", modern_trees),
+    ("Every core", "threads", threads),
+    ("Scene families and break-even", "scene_families", break_even),
+]

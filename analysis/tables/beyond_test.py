@@ -1,0 +1,150 @@
+"""The tables beyond the homework, from fixtures: Embree ratios and goals, today's trees and their ranking,
+thread speedups, break-even; numbers checked against an independent reading of the JSON."""
+from __future__ import annotations
+
+import json
+import math
+import statistics
+
+import pandas as pd
+import pytest
+
+from analysis.claims.structure import claim_i
+from analysis.conftest import QUICK
+from analysis.load.benchmark_file import load_file
+from analysis.stats import goals
+from analysis.tables import break_even as table_break_even
+from analysis.tables import embree as table_embree
+from analysis.tables import modern_trees as table_modern_trees
+from analysis.tables import threads as table_threads
+
+
+def _loaded(name: str):
+    return load_file(QUICK / f"{name}.json")
+
+
+def _frame(name: str):
+    return _loaded(name).frame
+
+
+def _med(name: str, run: str) -> float:
+    data = json.loads((QUICK / f"{name}.json").read_text())
+    scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
+    return statistics.median(b["real_time"] * scale[b["time_unit"]] for b in data["benchmarks"]
+                             if b["run_type"] == "iteration" and b["run_name"] == run)
+
+
+def test_embree_ratios_trace_to_the_fixture():
+    t = table_embree.table(_frame("embree"), _frame("modern_trees"))
+    n = 10000
+    hw = t[(t["what"] == "build") & (t["config"] == "homework") & (t["n"] == n)].iloc[0]
+    want = _med("embree", f"BM_Build/builder:homework/n:{n}/manual_time") / \
+        _med("embree", f"BM_Build/builder:embree_medium/n:{n}/manual_time")
+    assert hw.ratio == pytest.approx(want)
+    fastest = min(_med("embree", f"BM_Trace/builder:embree_medium/traversal:{m}/slab:embree/n:{n}")
+                  for m in ("rtcIntersect1", "rtcIntersect16"))
+    rec = t[(t["config"] == "homework / recursive") & (t["n"] == n)].iloc[0]
+    assert rec.ratio == pytest.approx(
+        _med("embree", f"BM_Trace/builder:homework/traversal:recursive/slab:williams/n:{n}") / fastest)
+    assert rec.agreement == 1.0
+    assert t["config"].str.startswith("best of modern_trees").sum() == 2
+
+
+def test_embree_goals_met_missed_or_not_measured():
+    t = table_embree.table(_frame("embree"), _frame("modern_trees"))
+    assert [g.status for g in table_embree.goals_of(t)] == [goals.UNMEASURED] * 4
+    big = t.copy()
+    big.loc[big["n"] == big["n"].max(), "n"] = 10**6
+    got = table_embree.goals_of(big)
+    assert got[1].status == goals.UNMEASURED
+    # The trace goal is judged on Embree's own run: its fastest bvhlab row, packets here.
+    same = big[(big["what"] == "trace") & (big["n"] == 10**6) & (big["source"] == "embree")
+               & ~big["config"].str.startswith("embree")]
+    fastest = same.loc[same["ratio"].idxmin()]
+    assert "packet16" in fastest.config and got[0].value == pytest.approx(fastest.ratio)
+    assert got[0].status == (goals.MET if fastest.ratio <= 0.8 else goals.MISSED)
+    best = got[3]  # sah_sweep's build, timed in Embree's run, so no cross-run caveat
+    assert best.status in (goals.MET, goals.MISSED) and "different runs" not in best.note
+    no_bvh = _frame("embree")
+    no_bvh = no_bvh[~no_bvh["builder"].isin(["sah_binned", "sah_sweep"])]
+    alone = table_embree.goals_of(table_embree.table(no_bvh))
+    assert "Needs sah_sweep in embree.json or modern_trees.json" in alone[3].note
+
+
+def test_goal_lines():
+    met = goals.check("x <= 1", __import__("analysis.stats").stats.Estimate(0.5, 0.4, 0.6), 1.0)
+    assert goals.line(met) == "- [x] x <= 1 — **met**: 0.500× [0.400, 0.600]."
+    assert goals.line(goals.check("y", None, 1.0)) == "- [ ] y — **not measured**."
+
+
+def test_modern_trees_table_and_ranking():
+    t = table_modern_trees.table(_frame("modern_trees"))
+    r = t[(t["builder"] == "sah_sweep") & (t["traversal"] == "wide8_avx2") & (t["n"] == 10000)].iloc[0]
+    assert r.trace == pytest.approx(
+        _med("modern_trees", "BM_Trace/builder:sah_sweep/traversal:wide8_avx2/slab:williams/n:10000"))
+    assert not math.isnan(r.collapse) and r.leaf == 4
+    rank = table_modern_trees.ranking(t)
+    assert rank.points == 4 and rank.n == 100000
+    b = table_modern_trees.trees(t)
+    assert rank.epo_rho == pytest.approx(b["epo"].rank().corr(b["trace"].rank()))
+    assert rank.sah_rho == pytest.approx(b["sah_cost"].rank().corr(b["trace"].rank()))
+    x = pd.Series([1.0, 2.0, 3.0, 4.0])  # the same order: 1 of the 24 orders is as extreme each way
+    assert table_modern_trees.exact_p(x, x * 10) == pytest.approx((1.0, 2 / 24))
+    assert table_modern_trees.smallest_p(4) == pytest.approx(1 / 12)
+
+
+def test_thread_speedup():
+    t = table_threads.table(_frame("threads"))
+    r = t[(t["config"] == "homework / recursive") & (t["threads"] == 2)].iloc[0]
+    base = "BM_Trace/builder:homework/traversal:recursive/slab:williams/threads:{}/n:100000/real_time"
+    assert r.speedup == pytest.approx(_med("threads", base.format(1)) / _med("threads", base.format(2)))
+    assert r.speedup_lo <= r.speedup <= r.speedup_hi
+
+
+def test_break_even_formula_and_cases():
+    assert table_break_even.break_even(3.0, 1.0, 1.0, 2.0) == pytest.approx(2.0)
+    assert table_break_even.break_even(0.5, 1.0, 1.0, 2.0) == 0.0
+    assert math.isinf(table_break_even.break_even(0.5, 2.0, 1.0, 2.0))
+    loaded = _loaded("scene_families")
+    families = loaded.registries.scene_families
+    t = table_break_even.table(loaded.frame, families)
+    assert list(dict.fromkeys(t["scene"])) == list(families)  # registry order
+    assert table_break_even.families(t, ("ground", "uniform")) == ["ground", "uniform", "clustered",
+                                                                     "mixed_radii"]
+    g = t[(t["scene"] == "ground") & (t["builder"] == "lbvh")]
+    assert g["k_star"].map(math.isinf).all()
+    u = t[(t["scene"] == "uniform") & (t["builder"] == "sah_binned") & (t["n"] == 10000)].iloc[0]
+    assert u.total_16 == pytest.approx(u.build + 16 * u.trace)
+    assert table_break_even.k_text(0.0).startswith("0")
+
+
+def test_claim_i_follows_the_numbers():
+    loaded = _loaded("scene_families")
+    sf, registries = loaded.frame, loaded.registries
+    assert claim_i({"scene_families": sf}, registries).verdict == "supported"
+    slow = sf.copy()
+    better = (slow["family"] == "BM_Trace") & (slow["builder"] != "homework")
+    slow.loc[better, "seconds"] *= 10  # no better tree traces faster anywhere
+    c = claim_i({"scene_families": slow}, registries)
+    assert c.verdict == "refuted" and "no better builder traces distinguishably faster" in c.sentence
+
+
+def test_claim_i_without_break_even_names_builders_beyond_the_homework_tree():
+    """Which builders count as better structures comes from the registries the run recorded."""
+    loaded = _loaded("embree")
+    split = load_file(QUICK / "split_axis.json").frame
+    frames = {"split_axis": split, "embree": loaded.frame}
+    c = claim_i(frames, loaded.registries)
+    assert "embree_medium, sah_binned, sah_sweep are in the results" in c.sentence
+    assert "homework" not in c.sentence.split("are in the results")[0]
+    c = claim_i({"split_axis": split}, loaded.registries)
+    assert c.sentence.startswith("Not tested yet: the results hold only the homework's tree")
+
+
+def test_embree_table_without_builds_at_the_largest_n():
+    """The full profile times builds only up to 10^6 and traces up to 10^7."""
+    e = _frame("embree")
+    n = e["n"].max()
+    t = table_embree.table(e[~((e["family"] == "BM_Build") & (e["n"] == n))])
+    assert t[(t["n"] == n) & (t["what"] == "build")].empty
+    assert not t[(t["n"] == n) & (t["what"] == "trace")].empty

@@ -1,0 +1,146 @@
+"""reports/tables/break_even.md: per scene family, each builder's cold build B (everything from
+the spheres' boxes to the traceable structure) and one 512x512 image of primary rays T (1 spp)
+at its fastest traversal; the break-even k* = (B_x − B_homework) / (T_homework − T_x) images
+after which builder x has paid for its build; and the modelled total B + k·T for k samples per
+pixel (k images of primary rays cost k times one)."""
+from __future__ import annotations
+
+import math
+
+import pandas as pd
+
+from analysis import stats
+from analysis.load.registries import ordered
+from analysis.util import fmt
+
+NAME = "break_even"
+BASELINE = "homework"
+SPP = (1, 4, 16, 64)
+
+
+def break_even(bx: float, tx: float, bh: float, th: float) -> float:
+    """Images after which x's total is below the homework tree's: 0 when x builds no slower and
+    traces faster, inf when it does not trace faster."""
+    if tx >= th:
+        return math.inf
+    return max(0.0, (bx - bh) / (th - tx))
+
+
+def _fastest(trace: pd.DataFrame) -> tuple[str, pd.Series]:
+    med = trace.groupby("traversal")["seconds"].median()
+    trav = str(med.idxmin())
+    return trav, trace.loc[trace["traversal"] == trav, "seconds"]
+
+
+def families(df: pd.DataFrame, registry: tuple[str, ...]) -> list[str]:
+    """The scene families present, in registry order."""
+    return ordered(df["scene"], registry)
+
+
+def table(df: pd.DataFrame, scene_families: tuple[str, ...]) -> pd.DataFrame:
+    """scene_families: the registry, for the order of the rows."""
+    rows = []
+    for scene in families(df, scene_families):
+        for n in sorted(set(df.loc[df["scene"] == scene, "n"])):
+            at = df[(df["scene"] == scene) & (df["n"] == n)]
+            build = {b: g["seconds"] for b, g in at[at["family"] == "BM_Build"].groupby("builder")}
+            trace = {b: _fastest(g) for b, g in at[at["family"] == "BM_Trace"].groupby("builder")}
+            if BASELINE not in build or BASELINE not in trace:
+                continue
+            bh, th = build[BASELINE], trace[BASELINE][1]
+            builders = sorted(set(build) & set(trace), key=lambda b: (b != BASELINE, b))
+            for builder in builders:
+                b, (trav, t) = build[builder], trace[builder]
+                eb, et, r = stats.median_ci(b), stats.median_ci(t), stats.ratio_ci(t, th)
+                row = {"scene": scene, "n": int(n), "builder": builder, "traversal": trav,
+                       "build": eb.value, "build_lo": eb.lo, "build_hi": eb.hi,
+                       "trace": et.value, "trace_lo": et.lo, "trace_hi": et.hi,
+                       "trace_ratio": r.value, "trace_ratio_lo": r.lo, "trace_ratio_hi": r.hi,
+                       "k_star": math.nan if builder == BASELINE else break_even(
+                           eb.value, et.value, stats.median(bh), stats.median(th))}
+                for k in SPP:
+                    e = stats.weighted_sum_ci(b, t, k)
+                    row.update({f"total_{k}": e.value, f"total_{k}_lo": e.lo,
+                                f"total_{k}_hi": e.hi})
+                rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def k_text(k: float) -> str:
+    if math.isnan(k):
+        return "–"
+    if math.isinf(k):
+        return "never"
+    return "0 (builds faster too)" if k == 0 else fmt.sig(k)
+
+
+def markdown(t: pd.DataFrame) -> str:
+    header = ["family", "N", "builder", "traversal", "build B (cold)", "trace T (1 spp)",
+              f"T ÷ {BASELINE}", "break-even k* (spp)"] + [f"B + {k}·T" for k in SPP]
+    rows = []
+    for r in t.itertuples():
+        d = r._asdict()
+        base = r.builder == BASELINE
+        rows.append([r.scene, fmt.count(r.n), r.builder, r.traversal,
+                     fmt.seconds_ci(r.build, r.build_lo, r.build_hi),
+                     fmt.seconds_ci(r.trace, r.trace_lo, r.trace_hi),
+                     "1" if base else fmt.ratio_ci(r.trace_ratio, r.trace_ratio_lo, r.trace_ratio_hi),
+                     "baseline" if base else k_text(r.k_star)]
+                    + [fmt.seconds_ci(d[f"total_{k}"], d[f"total_{k}_lo"], d[f"total_{k}_hi"])
+                       for k in SPP])
+    return fmt.markdown_table(header, rows, align="llll" + "r" * (4 + len(SPP)))
+
+
+def largest(t: pd.DataFrame) -> dict[str, pd.DataFrame]:
+    """Each family's better builders at its largest N."""
+    out = {}
+    for scene in dict.fromkeys(t["scene"]):
+        at = t[t["scene"] == scene]
+        at = at[(at["n"] == at["n"].max()) & (at["builder"] != BASELINE)]
+        if not at.empty:
+            out[scene] = at
+    return out
+
+
+def faster(r) -> bool:
+    """x traces distinguishably faster than the homework tree."""
+    return bool(r.trace_ratio_hi < 1)
+
+
+def when(r) -> str:
+    """'pays off at k >= 13 spp', 'from the first image', or why never."""
+    ratio = fmt.ratio_ci(r.trace_ratio, r.trace_ratio_lo, r.trace_ratio_hi)
+    if math.isinf(r.k_star) or not faster(r):
+        return f"{r.builder} never (trace {ratio})"
+    if r.k_star <= 1:
+        return f"{r.builder} from the first image (trace {ratio})"
+    return f"{r.builder} at k >= {fmt.sig(r.k_star, 2)} spp (trace {ratio})"
+
+
+def verdict(t: pd.DataFrame) -> str:
+    parts = [f"{scene}: " + ", ".join(when(r) for r in at.itertuples())
+             for scene, at in largest(t).items()]
+    n = fmt.count(t["n"].max())
+    return (f"When a better tree pays for its build, at each family's largest N (up to {n}): "
+            + "; ".join(parts) + ". The totals are a model: k images of primary rays are taken "
+            "to cost k times one; secondary rays, less coherent, are not measured.")
+
+
+def from_modern_trees(df: pd.DataFrame) -> pd.DataFrame:
+    """modern_trees in this table's shape, as the uniform family. A builder with a collapse is
+    two trees: "X", its build alone with the traversals of the binary tree (one ray or packets
+    at a time), and "X + collapse", the build + collapse (summed repetition by repetition) with
+    the 8-wide traversals."""
+    parts = []
+    for (builder, n), b in df[df["family"] == "BM_Build"].groupby(["builder", "n"]):
+        at = (df["builder"] == builder) & (df["n"] == n)
+        c = df[at & (df["family"] == "BM_Collapse")].sort_values("repetition")
+        t = df[at & (df["family"] == "BM_Trace")]
+        wide = t["traversal"].astype(str).str.startswith("wide")
+        if len(c) == len(b):
+            bc = b.sort_values("repetition").copy()
+            bc["seconds"] = bc["seconds"].to_numpy() + c["seconds"].to_numpy()
+            label = f"{builder} + collapse"
+            parts += [bc.assign(builder=label), t[wide].assign(builder=label)]
+        parts += [b, t[~wide]]
+    return pd.concat(parts, ignore_index=True).assign(scene="uniform")

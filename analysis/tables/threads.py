@@ -1,0 +1,74 @@
+"""reports/tables/threads.md: each build (warm) and trace configuration on 1 and more threads:
+medians with 95% intervals and the speedup over one thread of the same configuration, with a
+bootstrap interval; and the speed goal of at least 1.8x on 2 cores for build and for trace."""
+from __future__ import annotations
+
+import pandas as pd
+
+from analysis import stats
+from analysis.stats import goals
+from analysis.util import fmt
+
+NAME = "threads"
+GOAL = 1.8
+WHAT = {"BM_Build": "build", "BM_Trace": "trace"}
+
+
+def _config(family: str, g: pd.DataFrame) -> str:
+    builder = str(g["builder"].iloc[0])
+    return builder if family == "BM_Build" else f"{builder} / {g['traversal'].iloc[0]}"
+
+
+def table(df: pd.DataFrame) -> pd.DataFrame:
+    rows = []
+    df = df[df["family"].isin(WHAT)]
+    keys = ["family", "builder", "traversal", "n"]
+    for _, g in sorted(df.fillna({"traversal": ""}).groupby(keys), key=lambda kv: kv[0]):
+        family, n = g["family"].iloc[0], g["n"].iloc[0]
+        one = g.loc[g["threads"] == 1, "seconds"]
+        for threads, sub in sorted(g.groupby("threads")):
+            m = stats.median_ci(sub["seconds"])
+            s = stats.speedup(sub["seconds"], one) if len(one) else stats.Estimate(*[float("nan")] * 3)
+            rows.append({"what": WHAT[family], "config": _config(family, g), "n": int(n),
+                         "threads": int(threads), "median": m.value, "lo": m.lo, "hi": m.hi,
+                         "speedup": s.value, "speedup_lo": s.lo, "speedup_hi": s.hi})
+    return pd.DataFrame(rows)
+
+
+def markdown(t: pd.DataFrame) -> str:
+    header = ["", "configuration", "N", "threads", "median [95% CI]",
+              "speedup over 1 thread [95% CI]"]
+    rows = [[r.what, r.config, fmt.count(r.n), str(r.threads), fmt.seconds_ci(r.median, r.lo, r.hi),
+             "1 (baseline)" if r.threads == 1 else
+             fmt.ratio_ci(r.speedup, r.speedup_lo, r.speedup_hi)] for r in t.itertuples()]
+    return fmt.markdown_table(header, rows, align="lllrrr")
+
+
+def goals_of(t: pd.DataFrame) -> list[goals.Goal]:
+    """>= 1.8x on 2 threads at the largest N measured: one line per build and per trace
+    configuration."""
+    out = []
+    for what in ("build", "trace"):
+        sub = t[(t["what"] == what) & (t["threads"] == 2)]
+        text = f"{what} speedup >= {GOAL}x on 2 cores"
+        if sub.empty:
+            out.append(goals.check(text, None, GOAL, at_most=False))
+            continue
+        for config, g in sub.groupby("config"):
+            r = g.loc[g["n"].idxmax()]
+            out.append(goals.check(f"{text} ({config}, N = {fmt.count(r.n)})",
+                                   stats.Estimate(r.speedup, r.speedup_lo, r.speedup_hi), GOAL,
+                                   at_most=False))
+    return out
+
+
+def verdict(t: pd.DataFrame) -> str:
+    parts = []
+    for (what, config), sub in t[t["threads"] > 1].groupby(["what", "config"], sort=False):
+        r = sub.sort_values("n").iloc[-1]
+        parts.append(f"the {what} ({config}) runs "
+                     f"{fmt.ratio_ci(r.speedup, r.speedup_lo, r.speedup_hi)} as fast on "
+                     f"{r.threads} threads as on one at N = {fmt.count(r.n)} "
+                     f"({fmt.percent(r.speedup / r.threads)} parallel efficiency)")
+    text = "; ".join(parts)
+    return (text[:1].upper() + text[1:] + ".") if parts else "No multi-thread runs."

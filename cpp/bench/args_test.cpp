@@ -1,0 +1,77 @@
+#include "args.h"
+
+#include <gtest/gtest.h>
+
+#include <deque>
+#include <string>
+#include <vector>
+
+namespace bvhlab::bench {
+namespace {
+
+/* ExperimentArgs over this command line (argv[0] is the program); the words are kept for the
+   rest of the test program, as a real argv lives for the whole run. */
+ExperimentArgs args_of(const std::vector<std::string>& words) {
+  static std::deque<std::vector<std::string>> kept;
+  static std::deque<std::vector<char*>> argvs;
+  kept.push_back({"bench_test"});
+  kept.back().insert(kept.back().end(), words.begin(), words.end());
+  std::vector<char*>& argv = argvs.emplace_back();
+  for (std::string& w : kept.back()) argv.push_back(w.data());
+  return ExperimentArgs(int(argv.size()), argv.data());
+}
+
+TEST(ExperimentArgs, TakesValuesAfterASpaceOrAnEqualsSign) {
+  ExperimentArgs args = args_of({"--spheres", "10,20", "--builders=homework,sort"});
+  EXPECT_EQ(args.integers("spheres", {1}), (std::vector<uint64_t>{10, 20}));
+  EXPECT_EQ(args.words("builders", {"x"}), (std::vector<std::string>{"homework", "sort"}));
+  EXPECT_EQ(args.integers("cutoffs", {8}), (std::vector<uint64_t>{8}));
+  args.reject_unused();
+}
+
+TEST(ExperimentArgs, LeavesGoogleBenchmarksFlagsToIt) {
+  ExperimentArgs args = args_of({"--benchmark_min_time=0.01", "--spheres=5"});
+  EXPECT_EQ(args.integers("spheres", {1}), (std::vector<uint64_t>{5}));
+  args.reject_unused();
+}
+
+TEST(ExperimentArgsDeathTest, RefusesAnUnknownFlagWithExitStatus2) {
+  EXPECT_EXIT(
+      {
+        ExperimentArgs args = args_of({"--spheres=5", "--bogus=1"});
+        args.integers("spheres", {1});
+        args.reject_unused();
+      },
+      testing::ExitedWithCode(2), "unknown flag '--bogus=1'");
+}
+
+TEST(ExperimentArgsDeathTest, RefusesAMissingValueABadNumberAndARepeat) {
+  EXPECT_EXIT(args_of({"--spheres"}).integers("spheres", {1}), testing::ExitedWithCode(2),
+              "--spheres needs a value");
+  EXPECT_EXIT(args_of({"--spheres=0"}).integers("spheres", {1}), testing::ExitedWithCode(2),
+              "'0' is not a whole number from 1");
+  EXPECT_EXIT(
+      {
+        ExperimentArgs args = args_of({"--spheres=1", "--spheres", "2"});
+        args.integers("spheres", {1});
+        args.reject_unused();
+      },
+      testing::ExitedWithCode(2), "given twice");
+}
+
+TEST(ExperimentArgsDeathTest, HelpWinsOverABadFlag) {
+  EXPECT_EXIT(
+      {
+        ExperimentArgs args = args_of({"--bogus", "--spheres=x", "-h"});
+        args.integers("spheres", {1});
+        args.reject_unused();
+      },
+      testing::ExitedWithCode(0), "");
+}
+
+TEST(ExperimentArgsDeathTest, VersionPrintsTheFlagsAndStops) {
+  EXPECT_EXIT(args_of({"--version", "--bogus"}), testing::ExitedWithCode(0), "");
+}
+
+}  // namespace
+}  // namespace bvhlab::bench

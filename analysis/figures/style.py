@@ -14,6 +14,8 @@ RC = {
     "figure.figsize": (7.0, 4.2),
     "figure.dpi": DPI,
     "savefig.dpi": DPI,
+    # Fixed SVG ids, so an unchanged figure is an unchanged file.
+    "svg.hashsalt": "bvhlab",
     "font.size": 9.5,
     "axes.titlesize": 10.5,
     "axes.labelsize": 9.5,

@@ -8,7 +8,8 @@ from dataclasses import dataclass
 from analysis.stats.intervals import Estimate
 from analysis.util import fmt
 
-MET, MISSED, UNMEASURED = "met", "missed", "not measured"
+# A goal is met or missed only when its whole interval lies on one side of the limit.
+MET, MISSED, UNDECIDED, UNMEASURED = "met", "missed", "not shown (the interval crosses the goal)", "not measured"
 
 
 @dataclass(frozen=True)
@@ -23,11 +24,18 @@ class Goal:
 
 def check(text: str, est: Estimate | None, limit: float, at_most: bool = True,
           note: str = "") -> Goal:
-    """Met when the median is on the goal's side of `limit` (the interval is shown beside)."""
+    """Met when the whole interval is on the goal's side of `limit`, missed when it is all on the
+    other side, undecided when it crosses the limit: a median alone decides nothing."""
     if est is None:
         return Goal(text, UNMEASURED, note=note)
-    ok = est.value <= limit if at_most else est.value >= limit
-    return Goal(text, MET if ok else MISSED, est.value, est.lo, est.hi, note)
+    near, far = (est.hi, est.lo) if at_most else (est.lo, est.hi)
+    if (near <= limit) if at_most else (near >= limit):
+        status = MET
+    elif (far > limit) if at_most else (far < limit):
+        status = MISSED
+    else:
+        status = UNDECIDED
+    return Goal(text, status, est.value, est.lo, est.hi, note)
 
 
 def line(g: Goal) -> str:

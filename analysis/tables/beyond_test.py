@@ -62,9 +62,10 @@ def test_embree_goals_met_missed_or_not_measured():
                & ~big["config"].str.startswith("embree")]
     fastest = same.loc[same["ratio"].idxmin()]
     assert "packet16" in fastest.config and got[0].value == pytest.approx(fastest.ratio)
-    assert got[0].status == (goals.MET if fastest.ratio <= 0.8 else goals.MISSED)
+    assert got[0].status == (goals.MET if fastest.ratio_hi <= 0.8 else
+                             goals.MISSED if fastest.ratio_lo > 0.8 else goals.UNDECIDED)
     best = got[3]  # sah_sweep's build, timed in Embree's run, so no cross-run caveat
-    assert best.status in (goals.MET, goals.MISSED) and "different runs" not in best.note
+    assert best.status in (goals.MET, goals.MISSED, goals.UNDECIDED) and "different runs" not in best.note
     no_bvh = _frame("embree")
     no_bvh = no_bvh[~no_bvh["builder"].isin(["sah_binned", "sah_sweep"])]
     alone = table_embree.goals_of(table_embree.table(no_bvh))
@@ -148,3 +149,12 @@ def test_embree_table_without_builds_at_the_largest_n():
     t = table_embree.table(e[~((e["family"] == "BM_Build") & (e["n"] == n))])
     assert t[(t["n"] == n) & (t["what"] == "build")].empty
     assert not t[(t["n"] == n) & (t["what"] == "trace")].empty
+
+
+def test_a_goal_is_met_or_missed_only_by_its_whole_interval():
+    est = __import__("analysis.stats").stats.Estimate
+    assert goals.check("x >= 1.8", est(2.56, 1.67, 2.67), 1.8, at_most=False).status == goals.UNDECIDED
+    assert goals.check("x >= 1.8", est(1.9, 1.81, 2.0), 1.8, at_most=False).status == goals.MET
+    assert goals.check("x >= 1.8", est(1.5, 1.4, 1.79), 1.8, at_most=False).status == goals.MISSED
+    assert goals.check("x <= 1", est(0.9, 0.8, 1.2), 1.0).status == goals.UNDECIDED
+    assert goals.check("x <= 1", est(1.68, 1.42, 1.85), 1.0).status == goals.MISSED

@@ -1,6 +1,10 @@
 # bvhlab: `make test` and `make report` are the whole setup; `make help` lists the rest.
 SHELL := /bin/bash
 PYTHON := /usr/bin/python3
+# $(call quote,TEXT): TEXT as one shell word, whatever it holds. Every value a user can set (a
+# variable, a goal) reaches the shell only so, never to be read as shell syntax.
+quote = '$(subst ','\'',$(1))'
+quote_each = $(foreach word,$(1),$(call quote,$(word)))
 RELEASE := build/release
 SANITIZE := build/sanitize
 RENDER := $(RELEASE)/bin/bvhlab-render
@@ -25,17 +29,21 @@ else
 $(error PROFILE must be full or quick, not '$(PROFILE)')
 endif
 EXPERIMENT_FILES := $(sort $(wildcard experiments/*.json))
-# The runner names the run that holds the measuring lock by this, to a run that waits for it.
-export BVHLAB_CALLER := make $(MAKECMDGOALS) PROFILE=$(PROFILE) MACHINE=$(MACHINE)
+EXPERIMENTS := $(patsubst experiments/%.json,%,$(EXPERIMENT_FILES))
+# The runner names the run that holds the measuring lock by this, to a run that waits for it. It
+# reaches the runner through the environment only, never a command line.
+export BVHLAB_CALLER := $(strip make $(MAKECMDGOALS) PROFILE=$(PROFILE) MACHINE=$(MACHINE))
 # The tool's default cutoff is this machine's tuned one (make tune-cutoff), by MACHINE, not host.
 export BVHLAB_TUNED ?= $(CURDIR)/results/$(MACHINE)/tuned.json
-RUN := $(PYTHON) experiments/run.py --profile $(PROFILE) --bin $(BIN) --results $(RESULTS)
+PY := $(call quote,$(PYTHON))
+RUN := $(PY) experiments/run.py --profile $(call quote,$(PROFILE)) --bin $(call quote,$(BIN)) \
+	--results $(call quote,$(RESULTS))
 
 .PHONY: help deps deps-analysis build build-sanitize test test-cpp test-sanitize test-python report analysis images tune-cutoff clean bench FORCE
 
 help: ## list the targets
-	@awk -F ':.*## ' '/^[a-z%-]+:.*## / {printf "  %-16s %s\n", $$1, $$2}' $(MAKEFILE_LIST)
-	@echo "  variables: PROFILE=full|quick (now $(PROFILE)), MACHINE=name of the results' machine (now $(MACHINE))"
+	@awk -F ':.*## ' '/^[a-z%-]+:.*## / {printf "  %-16s %s\n", $$1, $$2}' $(call quote_each,$(MAKEFILE_LIST))
+	@echo "  variables: PROFILE=full|quick (now "$(call quote,$(PROFILE))"), MACHINE=name of the results' machine (now "$(call quote,$(MACHINE))")"
 
 deps: ## install missing Debian packages (as root), or print the command
 	@scripts/deps.sh
@@ -57,9 +65,9 @@ test-cpp: build ## GoogleTest suite, release preset
 test-sanitize: build-sanitize ## GoogleTest suite under ASan and UBSan
 	ctest --preset sanitize
 
-test-python: build ## pytest: experiment files, quick-profile results, analysis
+test-python: build ## pytest: experiment files, quick-profile results, analysis, injected faults
 	@$(MAKE) --no-print-directory bench PROFILE=quick
-	BVHLAB_QUICK_RESULTS=results/$(MACHINE)/quick BVHLAB_BIN=$(BIN) $(PYTHON) -m pytest -q experiments cpp/tools analysis
+	BVHLAB_QUICK_RESULTS=$(call quote,results/$(MACHINE)/quick) BVHLAB_BIN=$(call quote,$(BIN)) $(PY) -m pytest -q experiments cpp/tools analysis faults
 
 test: test-cpp test-sanitize test-python ## every test: C++ (release and sanitizers) and Python
 
@@ -67,10 +75,18 @@ test: test-cpp test-sanitize test-python ## every test: C++ (release and sanitiz
 # It decides what is stale (results older than the experiment file or binary) once it holds
 # the measuring lock, so a fresh clone's second make bench measures nothing.
 bench: build ## run every experiment not yet run since its binary or file changed -> results/MACHINE/
-	@$(RUN) --only-stale $(EXPERIMENT_FILES)
+	@$(RUN) --only-stale $(call quote_each,$(EXPERIMENT_FILES))
 
-bench-%: build ## run one experiment now (make bench-homework_table)
-	@$(RUN) experiments/$*.json
+# One experiment now: a rule for each experiments/NAME.json, made from the list, so that no other
+# name reaches a recipe. Any other bench-... is the rule below, refused by make before anything
+# runs (the pattern would otherwise take any text as its stem: a path, '%', a shell command).
+BENCH_ONE := $(addprefix bench-,$(EXPERIMENTS))
+.PHONY: $(BENCH_ONE)
+$(BENCH_ONE): bench-%: build
+	@$(RUN) $(call quote,experiments/$*.json)
+
+bench-%: ## run one experiment now (make bench-homework_table)
+	$(error no experiment named '$*': bench-NAME takes the NAME of experiments/NAME.json, one of: $(EXPERIMENTS))
 
 # The tool's rule always asks the build, which relinks it only when its sources changed, so the
 # images are rendered again only then.
@@ -86,11 +102,12 @@ IMAGE_STAMP := $(IMAGES)/.made
 images: $(IMAGE_STAMP) ## renders, hierarchy images and heatmaps (reports/images/)
 
 $(IMAGE_STAMP): $(RENDER) Makefile scripts/render_images.sh
-	@$(PYTHON) experiments/measure_lock.py scripts/render_images.sh $(RENDER) $(IMAGES)
-	@touch $@
+	@$(PY) experiments/measure_lock.py scripts/render_images.sh $(call quote,$(RENDER)) $(call quote,$(IMAGES))
+	@touch $(call quote,$@)
 
 REPORT_OUT := $(if $(filter quick,$(PROFILE)),reports/quick,reports)
-ANALYSIS := $(PYTHON) -m analysis.report --results results --machine $(MACHINE) --profile $(PROFILE) --out $(REPORT_OUT) --images $(IMAGES)
+ANALYSIS := $(PY) -m analysis.report --results results --machine $(call quote,$(MACHINE)) \
+	--profile $(call quote,$(PROFILE)) --out $(call quote,$(REPORT_OUT)) --images $(call quote,$(IMAGES))
 report: bench images ## measure what is stale, render the images, regenerate the report (PROFILE=quick: reports/quick/)
 	$(ANALYSIS)
 
@@ -99,7 +116,7 @@ analysis: deps-analysis ## regenerate the report from the results present: measu
 
 tune-cutoff: build ## pick this machine's insertion-sort breakpoint -> results/MACHINE/tuned.json
 	@$(RUN) --only-stale experiments/insertion_cutoff.json
-	$(PYTHON) -m analysis.tune_cutoff $(RESULTS)/insertion_cutoff.json --out $(RESULTS)/tuned.json
+	$(PY) -m analysis.tune_cutoff $(call quote,$(RESULTS)/insertion_cutoff.json) --out $(call quote,$(RESULTS)/tuned.json)
 
 clean: ## remove build outputs
 	rm -rf build

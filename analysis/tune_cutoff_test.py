@@ -28,6 +28,8 @@ def test_main_on_a_bad_file_writes_nothing(tmp_path, capsys):
 
 
 def test_main_checks_the_grid_against_the_experiment_file(tmp_path, capsys):
-    """The repository's experiment file asks for cutoffs the trimmed fixture lacks."""
+    """The repository's experiment file asks for cutoffs the trimmed fixture was not run with."""
     assert tune_cutoff.main([str(QUICK / "insertion_cutoff.json"), "--out", str(tmp_path / "t.json")]) == 1
-    assert "missing" in capsys.readouterr().err and not (tmp_path / "t.json").exists()
+    err = capsys.readouterr().err
+    assert "measured with --cutoffs 2,8,16,128, but the experiment file asks for" in err
+    assert not (tmp_path / "t.json").exists()

@@ -19,6 +19,7 @@ add_library(bvhlab STATIC
   bvhlab/bvh/wide/quality.cpp
   bvhlab/bvh/packet/traverse.cpp
   bvhlab/trace/trace.cpp
+  bvhlab/trace/frame_diff.cpp
 )
 target_include_directories(bvhlab PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -32,8 +33,11 @@ bvhlab_own_target(bvhlab)
 # Files, memory and images, for the tools; images need OpenImageIO, the benchmarks do not.
 add_library(bvhlab_io STATIC
   bvhlab/io/atomic_file.cpp
+  bvhlab/io/file_sink.cpp
   bvhlab/io/image.cpp
+  bvhlab/io/json_reader.cpp
   bvhlab/io/memory.cpp
+  bvhlab/io/temp_files.cpp
   bvhlab/io/tuned.cpp
 )
 set_target_properties(bvhlab_io PROPERTIES EXPORT_NAME io)
@@ -64,8 +68,7 @@ if(BVHLAB_WITH_EMBREE)
 endif()
 bvhlab_own_target(bvhlab_traversals)
 
-add_executable(bvhlab-render tools/bvhlab_render.cpp tools/accel.cpp tools/options.cpp
-               tools/render_request.cpp)
+add_executable(bvhlab-render tools/bvhlab_render.cpp tools/accel.cpp tools/render_request.cpp)
 target_link_libraries(bvhlab-render PRIVATE bvhlab_io bvhlab_traversals bvhlab_cli bvhlab_build_info
                       $<TARGET_NAME_IF_EXISTS:bvhlab_embree>)
 bvhlab_own_target(bvhlab-render)

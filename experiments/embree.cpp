@@ -2,9 +2,9 @@
 // (single rays by rtcIntersect1, 16-ray packets by rtcIntersect16 over 4x4 tiles), beside bvhlab's
 // homework build and its recursive and near-child-first traversals, and beside bvhlab's explicit
 // BVHs (their builds, and their traces by 4x4 packets with the fastest kernel this CPU has), on
-// the same scene and rays, in one run. Embree's image is checked first: the reference checksum up
-// to N = 10^4, and above it at least 99.99% of pixels naming the sphere bvhlab's homework tree
-// names.
+// the same scene and rays, in one run. Embree's image is checked first, pixel by pixel against
+// bvhlab's homework tree (itself the reference image bit for bit), t within 1e-4 relative: every
+// pixel up to N = 10^4, and above it at least 99.99% of them.
 
 #include <cstdio>
 #include <cstdlib>
@@ -15,6 +15,8 @@
 #include "bench/timed.h"
 #include "bvhlab/bvh/wide/quality.h"
 #include "bvhlab/homework/quality.h"
+#include "bvhlab/trace/frame_diff.h"
+#include "cli/exit_code.h"
 #include "embree/embree_spheres.h"
 
 namespace bvhlab::bench {
@@ -25,27 +27,22 @@ using embree::Quality;
 
 constexpr uint64_t kExactUpTo = 10000;    // Embree's float code may differ at silhouettes above
 constexpr double kMinAgreement = 0.9999;  // the share of pixels that must agree above it
+// Embree's own sphere test rounds otherwise than bvhlab's: the band its tests allow t.
+constexpr HitTolerance kEmbreeT{1e-4};
 
-/* The share of pixels whose sphere is the same in both frames. */
-double agreement(const Frame& a, const Frame& b) {
-  std::size_t same = 0;
-  for (std::size_t i = 0; i < a.hits.size(); ++i) same += a.hits[i].prim == b.hits[i].prim;
-  return double(same) / double(a.hits.size());
-}
-
-/* Exits with status 3 unless Embree's frame may stand for the reference image (see the top). */
+/* Exits with status 3 unless Embree's frame may stand for the reference image (see the top);
+   returns the share of pixels that agree with bvhlab's homework tree, `ours`. */
 double require_agreement(const std::string& variant, uint64_t n, const Frame& frame,
                          const Frame& ours) {
-  if (n <= kExactUpTo) require_reference_image(variant, n, frame);
-  const double share = agreement(frame, ours);
-  if (share < kMinAgreement) {
-    std::fprintf(stderr,
-                 "bvhlab bench: %s agrees with bvhlab's homework tree on only %.6f of the pixels "
-                 "at N=%llu (at least %.4f required): not timed\n",
-                 variant.c_str(), share, (unsigned long long)n, kMinAgreement);
-    std::exit(3);
-  }
-  return share;
+  const FrameDiff diff = diff_frames(ours, frame, kEmbreeT);
+  const double share = diff.agreement();
+  if (n <= kExactUpTo ? diff.same() : share >= kMinAgreement) return share;
+  std::fprintf(stderr,
+               "bvhlab bench: %s disagrees with bvhlab's homework tree at N=%llu: %s (agreement "
+               "%.6f, at least %.4f required): not timed\n",
+               variant.c_str(), (unsigned long long)n, diff.summary().c_str(), share,
+               n <= kExactUpTo ? 1.0 : kMinAgreement);
+  std::exit(int(cli::ExitCode::verification));
 }
 
 /* Embree's own statistics of its tree, as counters (Embree's SAH: see embree_stats.h). */

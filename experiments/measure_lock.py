@@ -12,12 +12,14 @@ import datetime
 import fcntl
 import os
 import shlex
-import subprocess
 import sys
 import time
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
+
+import children
+from spec import ExperimentError
 
 DEFAULT_LOCK = Path(__file__).resolve().parent.parent / "results" / ".measure.lock"
 HOLDER_WRITE_WAIT = 1.0  # seconds a holder may take between locking and naming itself
@@ -68,12 +70,20 @@ def main(argv: list[str]) -> int:
     def say(text: str) -> None:
         print(f"measure_lock.py: {text}", file=sys.stderr, flush=True)
 
-    with measuring(DEFAULT_LOCK, caller, say):
-        try:
-            return subprocess.call(argv)
-        except OSError as e:
-            say(f"cannot run {argv[0]}: {e.strerror}")
-            return 2
+    children.install()
+    try:
+        with measuring(DEFAULT_LOCK, caller, say):
+            # Its own process group, which a caught SIGINT or SIGTERM is passed on to.
+            return children.run(argv, read_stderr=False, stdin_devnull=False).status
+    except ExperimentError as e:
+        say(str(e))
+        return e.exit_status
+    except OSError as e:
+        say(f"{e.filename}: {e.strerror}" if e.filename else str(e))
+        return 5
+    except children.Interrupted as e:
+        say(f"interrupted by {e}")
+        return 128 + e.signum
 
 
 if __name__ == "__main__":

@@ -13,6 +13,7 @@
 #include "bvhlab/bvh/quality.h"
 #include "bvhlab/bvh/traverse.h"
 #include "bvhlab/bvh/wide/traverse.h"
+#include "bvhlab/trace/traversals.h"
 
 namespace bvhlab::bench {
 namespace {
@@ -139,14 +140,18 @@ void register_all(ExperimentArgs& args) {
   const auto leaves = args.integers("leaf", {4}, 1, BvhConfig::kMaxLeafSize);
   const auto bins = args.integers("bins", {16}, BvhConfig::kMinBins, BvhConfig::kMaxBins);
   const auto wide_names = args.words("wide", registered_traversals(TreeKind::wide_bvh));
-  // The binary tree's traversals besides its single-ray one, which is always measured.
-  std::vector<std::string> every_packet = registered_traversals(TreeKind::bvh);
-  std::erase(every_packet, "binary");
+  // The binary tree's packet traversals, beside its single-ray one, which is always measured.
+  std::vector<std::string> every_packet;
+  for (const std::string_view name : packet_traversal_names(TreeKind::bvh))
+    every_packet.emplace_back(name);
   const auto packet_names = args.words("packets", every_packet);
   args.reject_unused();
   // Those this CPU lacks are left out.
   const std::vector<const Traversal*> wides = supported_traversals(wide_names, TreeKind::wide_bvh);
   const std::vector<const Traversal*> packets = supported_traversals(packet_names, TreeKind::bvh);
+  for (const std::string& name : packet_names)
+    if (!traversal_named(name).traces_packets())
+      usage_error("--packets: '" + name + "' traces a ray at a time, not packets");
   std::vector<const BvhBuilderInfo*> builders;
   for (const std::string& name : names) builders.push_back(&bvh_builder_named(name));
   for (const uint64_t n : sizes) {

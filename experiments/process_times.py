@@ -14,11 +14,11 @@ import json
 import os
 import random
 import socket
-import subprocess
 import tempfile
 from collections.abc import Callable
 from pathlib import Path
 
+import children
 from spec import Experiment, ExperimentError
 
 TIME_FORMAT = "%e %U %S %M"  # wall, user and system seconds, peak resident kB
@@ -28,9 +28,29 @@ SCHEMA = "1"
 SETTINGS = ("scene", "seed", "width", "height", "builder", "cutoff", "cutoff_from", "traversal",
             "slab", "threads")
 
+
 def _git(repo: Path, *args: str) -> str:
-    out = subprocess.run(["git", "-C", str(repo), *args], capture_output=True, text=True)
-    return out.stdout.strip() if out.returncode == 0 else ""
+    try:
+        out = children.run(["git", "-C", str(repo), *args], capture_stdout=True)
+    except ExperimentError:
+        return ""  # no git: the commit is unknown
+    return out.stdout.strip() if out.status == 0 else ""
+
+
+def _json_object(text: str, what: str) -> dict:
+    try:
+        found = json.loads(text)
+    except (json.JSONDecodeError, RecursionError):
+        found = None
+    if not isinstance(found, dict):
+        raise ExperimentError(f"{what} printed no JSON object on stdout")
+    return found
+
+
+def _failure(what: str, done: children.Finished) -> ExperimentError:
+    last = done.stderr_tail.strip().splitlines()[-1:] or ["no message"]
+    return ExperimentError(f"{what} failed with exit status {done.status}: {last[0]}",
+                           done.status if done.status > 0 else 1)
 
 
 def _commit(repo: Path) -> str:
@@ -70,10 +90,11 @@ def registries(listed: dict) -> dict[str, str]:
 
 
 def _tool_json(binary: Path, *args: str) -> dict:
-    proc = subprocess.run([str(binary), *args], capture_output=True, text=True)
-    if proc.returncode != 0:
-        raise ExperimentError(f"{binary.name} {' '.join(args)} failed: {proc.stderr.strip()}")
-    return json.loads(proc.stdout)
+    done = children.run([str(binary), *args], capture_stdout=True)
+    what = f"{binary} {' '.join(args)}"
+    if done.status != 0:
+        raise _failure(what, done)
+    return _json_object(done.stdout, what)
 
 
 def context(exp: Experiment, profile: str, binary: Path, repo: Path, listed: dict,
@@ -94,6 +115,9 @@ def context(exp: Experiment, profile: str, binary: Path, repo: Path, listed: dic
         "git_commit": _commit(repo),
         "cpu_model": _cpuinfo("model name") or "unknown",
         "command": f"/usr/bin/time -f '{TIME_FORMAT}' {exp.binary} --spheres N --no-counts --out render.png",
+        # What the run set out to measure, as a benchmark binary records its flags.
+        "bvhlab_args": json.dumps({k: [str(v) for v in vs]
+                                   for k, vs in exp.profiles[profile].args.items()}),
         **registries(listed),
         **{f"render_{k}": str(tool[k]) for k in SETTINGS if k in tool},
     }
@@ -103,15 +127,19 @@ def _one_run(binary: Path, n: int) -> dict:
     """One render as the homework's program did it: build, trace, write the image; no counting."""
     with tempfile.NamedTemporaryFile("r", suffix=".time") as timing, \
             tempfile.TemporaryDirectory() as images:
-        proc = subprocess.run(["/usr/bin/time", "-f", TIME_FORMAT, "-o", timing.name, str(binary),
-                               "--spheres", str(n), "--no-counts", "--out", f"{images}/render.png"],
-                              capture_output=True, text=True)
-        if proc.returncode != 0:
-            raise ExperimentError(f"{binary.name} --spheres {n} failed: {proc.stderr.strip()}")
-        wall, user, sys_, rss = timing.read().split()[-4:]
-    tool = json.loads(proc.stdout)
-    return {"n": n, "wall_seconds": float(wall), "user_seconds": float(user),
-            "sys_seconds": float(sys_), "max_rss_kb": int(rss), "tool": tool}
+        done = children.run(["/usr/bin/time", "-f", TIME_FORMAT, "-o", timing.name, str(binary),
+                             "--spheres", str(n), "--no-counts", "--out", f"{images}/render.png"],
+                            capture_stdout=True)
+        if done.status != 0:
+            raise _failure(f"{binary} --spheres {n}", done)
+        timed = timing.read().split()[-4:]
+    try:
+        wall, user, sys_, rss = float(timed[0]), float(timed[1]), float(timed[2]), int(timed[3])
+    except (ValueError, IndexError):
+        raise ExperimentError(f"/usr/bin/time wrote no times for {binary} --spheres {n}") from None
+    tool = _json_object(done.stdout, f"{binary} --spheres {n}")
+    return {"n": n, "wall_seconds": wall, "user_seconds": user, "sys_seconds": sys_,
+            "max_rss_kb": rss, "tool": tool}
 
 
 def benchmark(run: dict, index: int, repetitions: int) -> dict:
@@ -135,9 +163,9 @@ def results(ctx: dict, runs: list[dict], sizes: list[int], repetitions: int) -> 
             "benchmarks": [benchmark(r, sizes.index(r["n"]), repetitions) for r in ordered]}
 
 
-def measure(exp: Experiment, profile: str, binary: Path, out: Path,
-            report: Callable[[str], None] = print) -> None:
-    """Runs every N `repetitions` times in a shuffled (seeded) order and writes the JSON to out.
+def measure(exp: Experiment, profile: str, binary: Path,
+            report: Callable[[str], None] = print) -> str:
+    """Runs every N `repetitions` times in a shuffled (seeded) order and returns the JSON.
     Progress goes to `report` in the benchmark binaries' words (experiments/progress.py), so the
     runner counts these runs as it counts repetitions."""
     p = exp.profiles[profile]
@@ -155,4 +183,4 @@ def measure(exp: Experiment, profile: str, binary: Path, out: Path,
         finished = sum(1 for m in sizes if sum(r["n"] == m for r in runs) == p.repetitions)
         report(f"[{k}/{len(order)} repetitions, {finished}/{len(sizes)} benchmarks done]")
     ctx = context(exp, profile, binary, Path(__file__).resolve().parent.parent, listed, runs[0]["tool"])
-    out.write_text(json.dumps(results(ctx, runs, sizes, p.repetitions), indent=1) + "\n")
+    return json.dumps(results(ctx, runs, sizes, p.repetitions), indent=1) + "\n"

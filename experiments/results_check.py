@@ -1,23 +1,64 @@
 """What a results file must hold before the runner puts it in place of the previous one.
 
 Every results file is Google Benchmark JSON, with the fields its own tools (compare.py) read,
-and every benchmark of the experiment with each of the declared repetitions.
+and every benchmark of the experiment with each of the declared repetitions and, from a
+benchmark binary, its mean, median, stddev and cv. Every number is checked: times finite and
+positive (a stddev or cv may be 0), counters finite and not negative. The one exception is
+Google Benchmark's own: the cv of a counter whose mean is 0 is NaN.
 """
 from __future__ import annotations
 
 import json
+import math
 import re
-from collections import Counter
+from collections import Counter, defaultdict
 from pathlib import Path
 
-from spec import Experiment, ExperimentError
+from spec import Experiment, ExperimentError, recorded_args
 
 TIME_UNITS = ("ns", "us", "ms", "s")
+TIMES = ("real_time", "cpu_time")
+AGGREGATES = ("mean", "median", "stddev", "cv")  # what --benchmark_repetitions adds to each
+SPREADS = ("stddev", "cv")  # aggregates that are 0 when the repetitions agree
 PROCESS_NAME = re.compile(r"^BM_Process/n:(\d+)(/real_time|/manual_time)?$")
 
 
+def _number(value: object) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool)
+
+
+def _finite(value: int | float) -> bool:
+    return isinstance(value, int) or math.isfinite(value)  # an int is, however large
+
+
+def _shown(value: object) -> str:
+    return json.dumps(value) if not isinstance(value, float) else repr(value)
+
+
+def _check_numbers(entry: dict, name: str, where: str, means: dict[str, dict]) -> None:
+    aggregate = entry.get("aggregate_name") if entry["run_type"] == "aggregate" else None
+    for field in TIMES:
+        value = entry.get(field)
+        if field not in entry:
+            raise ExperimentError(f"{where}: {name}: '{field}' is missing")
+        floor_ok = aggregate in SPREADS and _number(value) and value == 0
+        if not _number(value) or not _finite(value) or (value <= 0 and not floor_ok):
+            raise ExperimentError(f"{where}: {name}: '{field}' is {_shown(value)}, "
+                                  "not a finite positive number")
+    for field, value in entry.items():
+        if field in TIMES or not _number(value):
+            continue
+        if aggregate == "cv" and isinstance(value, float) and math.isnan(value) and \
+                means.get(entry.get("run_name", ""), {}).get(field) == 0:
+            continue  # 0/0: Google Benchmark's cv of a counter that is always 0
+        if not _finite(value) or value < 0:
+            raise ExperimentError(f"{where}: {name}: '{field}' is {_shown(value)}, "
+                                  "not a finite number of at least 0")
+
+
 def google_benchmark_entries(data: object, where: str) -> list[dict]:
-    """The entries of a Google Benchmark JSON document; ExperimentError if it is not one."""
+    """The entries of a Google Benchmark JSON document; ExperimentError if it is not one, or if
+    a number in it is not one a measurement can be."""
     if not isinstance(data, dict) or not isinstance(data.get("context"), dict):
         raise ExperimentError(f"{where}: not Google Benchmark JSON (no 'context' object)")
     entries = data.get("benchmarks")
@@ -31,9 +72,14 @@ def google_benchmark_entries(data: object, where: str) -> list[dict]:
             raise ExperimentError(f"{where}: {name}: 'run_type' must be iteration or aggregate")
         if entry.get("time_unit") not in TIME_UNITS:
             raise ExperimentError(f"{where}: {name}: 'time_unit' must be one of {', '.join(TIME_UNITS)}")
-        for field in ("real_time", "cpu_time"):
-            if not isinstance(entry.get(field), (int, float)) or isinstance(entry.get(field), bool):
-                raise ExperimentError(f"{where}: {name}: '{field}' must be a number")
+        if entry.get("error_occurred"):
+            raise ExperimentError(f"{where}: {name}: failed: {entry.get('error_message', 'no message')}")
+        if not isinstance(entry.get("run_name", name), str):
+            raise ExperimentError(f"{where}: {name}: 'run_name' must be a string")
+    means = {e.get("run_name", ""): e for e in entries
+             if e["run_type"] == "aggregate" and e.get("aggregate_name") == "mean"}
+    for entry in entries:
+        _check_numbers(entry, entry["name"], where, means)
     return entries
 
 
@@ -42,31 +88,71 @@ def _repetitions(runs: list[dict], want: int, where: str) -> Counter:
     short = sorted(name for name, count in per_name.items() if count != want)
     if short:
         raise ExperimentError(f"{where}: {short[0]} has {per_name[short[0]]} repetitions, not {want}")
+    indices: dict[str, set] = defaultdict(set)
+    for b in runs:
+        indices[b.get("run_name", b["name"])].add(b.get("repetition_index"))
+    odd = sorted(name for name, seen in indices.items() if seen != set(range(want)))
+    if odd:
+        raise ExperimentError(f"{where}: {odd[0]}: 'repetition_index' is not each of 0 to {want - 1}")
     return per_name
 
 
-def check_results(path: Path, exp: Experiment, profile: str) -> None:
-    """Raises ExperimentError unless `path` is a complete results file of this experiment."""
+def _aggregates(entries: list[dict], runs: Counter, expected: tuple[str, ...], where: str) -> None:
+    seen: dict[str, Counter] = defaultdict(Counter)
+    for b in entries:
+        if b["run_type"] == "aggregate":
+            run = b.get("run_name", b["name"])
+            if run not in runs:
+                raise ExperimentError(f"{where}: {b['name']}: an aggregate of no benchmark that ran")
+            seen[run][b.get("aggregate_name")] += 1
+    for run in sorted(runs):
+        for aggregate in expected:
+            if seen[run][aggregate] != 1:
+                raise ExperimentError(f"{where}: {run} has {seen[run][aggregate]} '{aggregate}' "
+                                      "aggregates, not 1")
+        extra = sorted(str(a) for a, n in seen[run].items() if a not in expected or n != 1)
+        if extra:
+            raise ExperimentError(f"{where}: {run}: unexpected aggregate '{extra[0]}'")
+
+
+def check_document(text: bytes | str, exp: Experiment, profile: str, where: str) -> None:
+    """Raises ExperimentError, naming `where`, unless `text` is a complete results file of this
+    experiment and profile."""
     try:
-        data = json.loads(path.read_text())
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
-        raise ExperimentError(f"{path}: not a complete JSON results file ({e})") from None
-    entries = google_benchmark_entries(data, str(path))
+        data = json.loads(text)
+    except (UnicodeDecodeError, json.JSONDecodeError, RecursionError) as e:
+        detail = f"{e}" if text else "it is empty"
+        raise ExperimentError(f"{where}: not a complete JSON results file ({detail})") from None
+    entries = google_benchmark_entries(data, where)
     context = data["context"]
     if context.get("bvhlab_experiment") != exp.name:
-        raise ExperimentError(f"{path}: context names experiment {context.get('bvhlab_experiment')!r}")
+        raise ExperimentError(f"{where}: context names experiment {context.get('bvhlab_experiment')!r}")
+    try:
+        recorded_args(context, exp.profiles[profile].args)
+    except ExperimentError as e:
+        raise ExperimentError(f"{where}: {e}") from None
     runs = [b for b in entries if b["run_type"] == "iteration"]
     if not runs:
-        raise ExperimentError(f"{path}: no benchmark ran (is the filter '{exp.filter}' right?)")
-    per_name = _repetitions(runs, exp.profiles[profile].repetitions, str(path))
+        raise ExperimentError(f"{where}: no benchmark ran (is the filter '{exp.filter}' right?)")
+    per_name = _repetitions(runs, exp.profiles[profile].repetitions, where)
+    _aggregates(entries, per_name, AGGREGATES if exp.kind == "benchmark" else (), where)
     if exp.kind == "process":
         sizes = {int(n) for n in exp.profiles[profile].args["spheres"]}
         named = {name: PROCESS_NAME.match(name) for name in per_name}
         odd = sorted(name for name, match in named.items() if not match)
         if odd:
-            raise ExperimentError(f"{path}: {odd[0]} is not named BM_Process/n:N")
+            raise ExperimentError(f"{where}: {odd[0]} is not named BM_Process/n:N")
         measured = {int(match.group(1)) for match in named.values() if match}
         if sizes - measured:
-            raise ExperimentError(f"{path}: no runs of n:{min(sizes - measured)}")
+            raise ExperimentError(f"{where}: no runs of n:{min(sizes - measured)}")
         if measured - sizes:
-            raise ExperimentError(f"{path}: runs of n:{min(measured - sizes)}, which the profile does not list")
+            raise ExperimentError(f"{where}: runs of n:{min(measured - sizes)}, which the profile does not list")
+
+
+def check_results(path: Path, exp: Experiment, profile: str) -> None:
+    """Raises ExperimentError unless `path` is a complete results file of this experiment."""
+    try:
+        text = path.read_bytes()
+    except OSError as e:
+        raise ExperimentError(f"{path}: cannot read it: {e.strerror or e}") from None
+    check_document(text, exp, profile, str(path))

@@ -6,36 +6,38 @@
 
 With --only-stale it runs only the experiments whose results are missing or older than their
 experiment file or binary (process_times: or its module). It holds a lock on the machine's
-measurements for the whole run; a second run waits for it. A results file is replaced only by
-a run that completed and wrote Google Benchmark JSON with the declared repetitions; a failed or
-interrupted run leaves the previous file as it was.
+measurements for the whole run; a second run waits for it. A results file is replaced, atomically,
+only by a run that completed and wrote Google Benchmark JSON with the declared repetitions and
+sound numbers; a failed or interrupted run leaves the previous file byte for byte and no
+temporary file. SIGINT and SIGTERM are passed on to the binary, which the runner waits for.
+Every error is one line, "run.py: ...", and the exit status says which kind: 2 bad input,
+5 I/O, 128+N a signal, or the binary's own (3: a failed verification).
 """
 from __future__ import annotations
 
 import argparse
 import json
 import os
-import queue
 import shlex
-import subprocess
+import signal
 import sys
-import threading
 from pathlib import Path
+from typing import NoReturn
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 sys.path.insert(0, str(HERE.parent))
-from analysis.util.atomic import atomic_path  # noqa: E402
+from analysis.util.atomic import write_atomic  # noqa: E402
+import children  # noqa: E402
 from measure_lock import DEFAULT_LOCK, measuring  # noqa: E402
 from progress import RunProgress  # noqa: E402
-from results_check import check_results  # noqa: E402
+from results_check import check_document  # noqa: E402
 from spec import MIN_REPETITIONS, Experiment, ExperimentError, load_experiment  # noqa: E402
 import process_times  # noqa: E402
+import temps  # noqa: E402
 
-TICK = 1.0  # seconds between looks at the clock while a binary is quiet
 
-
-def command(exp: Experiment, profile: str, binary: Path, out: Path) -> list[str]:
+def command(exp: Experiment, profile: str, binary: Path, out: str) -> list[str]:
     p = exp.profiles[profile]
     cmd = [
         str(binary),
@@ -70,11 +72,13 @@ def is_stale(exp: Experiment, path: Path, bin_dir: Path, results: Path) -> bool:
 def skipped_binaries(bin_dir: Path) -> dict[str, str]:
     """Binaries this build left out on purpose, and why (bin/bvhlab_build.json, written by CMake:
     bench_embree without Embree)."""
+    if not bin_dir.is_dir():
+        raise ExperimentError(f"{bin_dir}: no such folder of binaries (run make build)")
     try:
         built = json.loads((bin_dir / "bvhlab_build.json").read_text())
     except FileNotFoundError:
         return {}
-    except (OSError, json.JSONDecodeError) as e:
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
         raise ExperimentError(f"{bin_dir / 'bvhlab_build.json'}: not readable JSON ({e})") from None
     skipped = built.get("skipped_binaries", {}) if isinstance(built, dict) else None
     if not isinstance(skipped, dict):
@@ -82,51 +86,59 @@ def skipped_binaries(bin_dir: Path) -> dict[str, str]:
     return {str(k): str(v) for k, v in skipped.items()}
 
 
-def _stream_binary(cmd: list[str], progress: RunProgress) -> int:
-    """Runs a binary, its stderr read line by line into the progress; returns its exit status."""
-    proc = subprocess.Popen(cmd, stderr=subprocess.PIPE, text=True, errors="replace")
-    lines: queue.Queue[str | None] = queue.Queue()
-
-    def read() -> None:
-        assert proc.stderr is not None
-        for line in proc.stderr:
-            lines.put(line)
-        lines.put(None)
-
-    threading.Thread(target=read, daemon=True).start()
-    try:
-        while True:
-            try:
-                line = lines.get(timeout=TICK)
-            except queue.Empty:
-                progress.tick()
-                continue
-            if line is None:
-                return proc.wait()
-            progress.line(line)
-    finally:
-        if proc.poll() is None:
-            proc.kill()
-            proc.wait()
-
-
-def run(exp: Experiment, profile: str, bin_dir: Path, results: Path, progress: RunProgress) -> Path:
+def binary_of(exp: Experiment, path: Path, bin_dir: Path) -> Path:
+    """The experiment's binary: an executable file of the bin folder, not a link out of it."""
     binary = bin_dir / exp.binary
     if not binary.is_file():
-        raise ExperimentError(f"experiments/{exp.name}.json: binary '{exp.binary}' not found in {bin_dir} (run make build)")
-    results.mkdir(parents=True, exist_ok=True)
+        what = "is not a file" if binary.exists() else "not found"
+        raise ExperimentError(f"{path}: binary '{exp.binary}' {what} in {bin_dir} (run make build)")
+    if not binary.resolve().is_relative_to(bin_dir.resolve()):
+        raise ExperimentError(f"{binary}: a link out of {bin_dir}, which the runner does not follow")
+    if not os.access(binary, os.X_OK):
+        raise ExperimentError(f"{binary}: not executable (run make build)")
+    return binary
+
+
+def check_results_folder(results: Path) -> None:
+    if results.is_symlink() and not results.exists():
+        raise ExperimentError(f"{results}: a symbolic link to nothing, not a results folder")
+    if results.exists() and not results.is_dir():
+        raise ExperimentError(f"{results}: not a folder, so it cannot hold results")
+
+
+def make_results_folder(results: Path) -> None:
+    try:
+        results.mkdir(parents=True, exist_ok=True)
+    except (FileExistsError, NotADirectoryError):
+        raise ExperimentError(f"{results}: cannot be made a folder (a part of its path is a file)") from None
+
+
+def measure(exp: Experiment, profile: str, binary: Path, progress: RunProgress) -> bytes | str:
+    """The binary's results as text: through a pipe, so it writes no file of its own."""
+    if exp.kind == "process":
+        return process_times.measure(exp, profile, binary, progress.line)
+    done = children.run(command(exp, profile, binary, children.OUTPUT), on_line=progress.line,
+                        on_tick=progress.tick)
+    if done.status != 0:
+        raise ExperimentError(f"{exp.binary} failed with exit status {done.status}", done.status)
+    return done.output
+
+
+def run(exp: Experiment, path: Path, profile: str, bin_dir: Path, results: Path,
+        progress: RunProgress) -> Path:
+    binary = binary_of(exp, path, bin_dir)
     final = results / exp.output
     progress.start(f"{exp.name} ({profile}): {exp.description}")
     try:
-        with atomic_path(final) as temporary:
-            if exp.kind == "process":
-                process_times.measure(exp, profile, binary, temporary, progress.line)
-            else:
-                status = _stream_binary(command(exp, profile, binary, temporary), progress)
-                if status != 0:
-                    raise ExperimentError(f"{exp.binary} failed with exit status {status}; {final} left as it was",
-                                          status if status > 0 else 128 - status)
-            check_results(temporary, exp, profile)
+        try:
+            text = measure(exp, profile, binary, progress)
+            check_document(text, exp, profile, f"{binary}'s results")
+        except ExperimentError as e:
+            raise ExperimentError(f"{e}; {final} left as it was", e.exit_status) from None
+        try:
+            write_atomic(final, text)
+        except OSError as e:  # it names the file
+            raise ExperimentError(f"{e}; the previous file is left as it was", 5) from None
     except BaseException:
         progress.clear()
         raise
@@ -134,8 +146,24 @@ def run(exp: Experiment, profile: str, bin_dir: Path, results: Path, progress: R
     return final
 
 
-def main(argv: list[str]) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def say(text: str) -> None:
+    try:
+        print(f"run.py: {text}", file=sys.stderr, flush=True)
+    except OSError:
+        pass  # nowhere left to say it
+
+
+def os_error(e: OSError) -> str:
+    return f"{e.filename}: {e.strerror}" if e.filename and e.strerror else str(e)
+
+
+class Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> NoReturn:
+        self.exit(2, f"run.py: {message} (see run.py --help)\n")
+
+
+def parse(argv: list[str]) -> argparse.Namespace:
+    parser = Parser(description=__doc__.splitlines()[0])
     parser.add_argument("experiments", type=Path, nargs="+", metavar="experiment")
     parser.add_argument("--profile", choices=sorted(MIN_REPETITIONS), default="full")
     parser.add_argument("--bin", type=Path, default=Path("build/release/bin"))
@@ -145,47 +173,70 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--lock", type=Path, default=DEFAULT_LOCK,
                         help=f"the lock that keeps measuring runs apart (default {DEFAULT_LOCK})")
     parser.add_argument("--check", action="store_true", help="only check the experiment files")
-    args = parser.parse_args(argv)
+    return parser.parse_args(argv)
 
-    def say(text: str) -> None:
-        print(f"run.py: {text}", file=sys.stderr, flush=True)
 
+def measure_all(args: argparse.Namespace, exps: list[tuple[Experiment, Path]], caller: str) -> None:
+    with measuring(args.lock, caller, say):
+        # Decided only now: the run this one waited for may have just measured them.
+        temps.remove_stale(args.results, {e.output for e, _ in exps}, say)
+        skipped = skipped_binaries(args.bin)
+        for e, _ in exps:
+            if e.binary in skipped:
+                say(f"{e.name}: skipped: {skipped[e.binary]}; its results are left as they were")
+        todo = [(e, p) for e, p in exps if e.binary not in skipped and
+                (not args.only_stale or is_stale(e, p, args.bin, args.results))]
+        if not todo:
+            say(f"every results file in {args.results} is up to date; nothing to measure")
+            return
+        names = ", ".join(e.name for e, _ in todo)
+        if len(todo) < len(exps):
+            say(f"measuring {len(todo)} of {len(exps)} experiments "
+                f"({len(exps) - len(todo)} up to date): {names}")
+        elif len(todo) > 1:
+            say(f"measuring {len(todo)} experiments: {names}")
+        make_results_folder(args.results)
+        progress = RunProgress([e.name for e, _ in todo], sys.stderr)
+        for exp, path in todo:
+            run(exp, path, args.profile, args.bin, args.results, progress)
+
+
+def main(argv: list[str]) -> int:
+    args = parse(argv)
+    children.install()
     try:
         exps = [(load_experiment(p), p) for p in args.experiments]
         if args.check:
             return 0
+        check_results_folder(args.results)
         caller = os.environ.get("BVHLAB_CALLER") or shlex.join(["experiments/run.py", *argv])
-        with measuring(args.lock, caller, say):
-            # Decided only now: the run this one waited for may have just measured them.
-            skipped = skipped_binaries(args.bin)
-            for e, _ in exps:
-                if e.binary in skipped:
-                    say(f"{e.name}: skipped: {skipped[e.binary]}; its results are left as they were")
-            todo = [(e, p) for e, p in exps if e.binary not in skipped and
-                    (not args.only_stale or is_stale(e, p, args.bin, args.results))]
-            if not todo:
-                say(f"every results file in {args.results} is up to date; nothing to measure")
-                return 0
-            names = ", ".join(e.name for e, _ in todo)
-            if len(todo) < len(exps):
-                say(f"measuring {len(todo)} of {len(exps)} experiments "
-                    f"({len(exps) - len(todo)} up to date): {names}")
-            elif len(todo) > 1:
-                say(f"measuring {len(todo)} experiments: {names}")
-            progress = RunProgress([e.name for e, _ in todo], sys.stderr)
-            for exp, _ in todo:
-                run(exp, args.profile, args.bin, args.results, progress)
+        measure_all(args, exps, caller)
+    except children.Interrupted as e:
+        say(f"interrupted by {e}; every results file left as it was")
+        return 128 + e.signum
     except ExperimentError as e:
-        print(f"run.py: {e}", file=sys.stderr)
+        say(str(e))
         return e.exit_status
     except OSError as e:
-        print(f"run.py: {e}", file=sys.stderr)
+        say(os_error(e))
         return 5
-    except KeyboardInterrupt:
-        print("run.py: interrupted; previous results left as they were", file=sys.stderr)
-        return 130
+    except Exception as e:  # a fault of the runner's own: still one line
+        where = e.__traceback__
+        while where is not None and where.tb_next is not None:
+            where = where.tb_next
+        at = f" at {Path(where.tb_frame.f_code.co_filename).name}:{where.tb_lineno}" if where else ""
+        say(f"internal error{at}: {type(e).__name__}: {e}")
+        return 1
+    finally:
+        # Past this point a signal could only cut the cleanup short: hold it off.
+        signal.pthread_sigmask(signal.SIG_BLOCK, children.CAUGHT)
+        temps.remove_own(args.results)
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    try:
+        sys.exit(main(sys.argv[1:]))
+    except children.Interrupted as e:  # caught past main's own handlers
+        say(f"interrupted by {e}; every results file left as it was")
+        sys.exit(128 + e.signum)

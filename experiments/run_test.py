@@ -32,7 +32,13 @@ FAKE_BINARY = textwrap.dedent("""\
             done = i * reps + r + 1
             print(f"  [{done}/{len(names) * reps} repetitions, {i + (r + 1 == reps)}/{len(names)}"
                   " benchmarks done]", file=sys.stderr, flush=True)
-    doc = {"context": {"bvhlab_experiment": "EXPERIMENT"}, "benchmarks": entries}
+        for aggregate, value in (("mean", 1.0), ("median", 1.0), ("stddev", 0.0), ("cv", 0.0)):
+            entries.append({"name": f"{name}_{aggregate}", "run_name": name, "run_type": "aggregate",
+                            "aggregate_name": aggregate, "repetitions": reps, "iterations": reps,
+                            "real_time": value, "cpu_time": value, "time_unit": "ms"})
+    own = {k: v.split(",") for k, v in flags.items() if not k.startswith("benchmark")}
+    doc = {"context": {"bvhlab_experiment": "EXPERIMENT", "bvhlab_args": json.dumps(own)},
+           "benchmarks": entries}
     open(flags["benchmark_out"], "w").write(json.dumps(doc))
     """)
 

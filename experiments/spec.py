@@ -1,16 +1,22 @@
 """Experiment files: what each experiment runs, read and checked before anything runs.
 
 A malformed file, a missing or mistyped field: ExperimentError, one line naming the file and
-the field.
+the field. A file names a binary of the build's bin folder, never a path, and sets only the
+experiment's own flags: Google Benchmark's (--benchmark_out among them) are the runner's.
 """
 from __future__ import annotations
 
 import json
+import re
 from dataclasses import dataclass
 from pathlib import Path
 
 KINDS = ("benchmark", "process")
 MIN_REPETITIONS = {"full": 9, "quick": 3}
+FILE_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.+-]*")
+FLAG = re.compile(r"[a-z][a-z0-9_-]*")
+WORD = re.compile(r"[A-Za-z0-9_.:+-]+")  # a value of a flag: no commas, which separate them
+CONTROL = re.compile(r"[\x00-\x1f\x7f]")
 
 
 class ExperimentError(Exception):
@@ -59,24 +65,77 @@ def _profile(obj: dict, name: str, where: str, kind: str) -> Profile:
     min_time = _field(p, "min_time", (int, float), at) if "min_time" in p or kind == "benchmark" else 0
     if kind == "benchmark" and min_time <= 0:
         raise ExperimentError(f"{at}: field 'min_time' must be positive")
+    if not -1e300 < min_time < 1e300:  # NaN and infinities too; no float() of a huge int
+        raise ExperimentError(f"{at}: field 'min_time' must be a finite number")
     args = _field(p, "args", dict, at)
     for key, values in args.items():
+        if not FLAG.fullmatch(key):
+            raise ExperimentError(f"{at}: 'args.{key}' is not a flag name (lower-case letters, digits, _ and -)")
+        if key.startswith("benchmark"):
+            raise ExperimentError(f"{at}: 'args.{key}' is Google Benchmark's flag, which only the runner sets")
+        if key in ("help", "version"):
+            raise ExperimentError(f"{at}: 'args.{key}' is not an experiment's flag")
         if not isinstance(values, list) or not values or not all(
             isinstance(v, (int, str)) and not isinstance(v, bool) for v in values
         ):
             raise ExperimentError(f"{at}: field 'args.{key}' must be a non-empty list of numbers or names")
+        odd = [v for v in values if isinstance(v, str) and not WORD.fullmatch(v)]
+        if odd:
+            raise ExperimentError(f"{at}: field 'args.{key}': {odd[0]!r} is not a name "
+                                  "(letters, digits and _.:+- only)")
     return Profile(reps, float(min_time), args)
+
+
+ARGS_KEY = "bvhlab_args"
+
+
+def recorded_args(context: dict, profile_args: dict) -> dict[str, list[str]]:
+    """The flags a results file's binary recorded it ran with (`bvhlab_args`: defaults included);
+    raises ExperimentError when they are missing, malformed or not the profile's `args`: such a
+    file was measured for another grid than the one it is read for."""
+    if ARGS_KEY not in context:
+        raise ExperimentError(f"context lacks {ARGS_KEY} (written before runs recorded their "
+                              "arguments: measure it again)")
+    try:
+        recorded = json.loads(context[ARGS_KEY])
+    except (TypeError, json.JSONDecodeError) as e:
+        raise ExperimentError(f"context {ARGS_KEY} is not JSON: {e}") from None
+    if not isinstance(recorded, dict) or not all(
+            isinstance(v, list) and all(isinstance(x, str) for x in v) for v in recorded.values()):
+        raise ExperimentError(f"context {ARGS_KEY} must map each flag to a list of strings")
+    for arg, wanted in profile_args.items():
+        have = recorded.get(arg)
+        if have != [str(v) for v in wanted]:
+            shown = ",".join(have) if have is not None else "its default"
+            raise ExperimentError(f"measured with --{arg} {shown}, but the experiment file asks "
+                                  f"for {','.join(str(v) for v in wanted)}: measure it again")
+    return recorded
+
+
+def _text(obj: dict, key: str, where: str, default: str | None = None) -> str:
+    value = _field(obj, key, str, where) if default is None or key in obj else default
+    if CONTROL.search(value):
+        raise ExperimentError(f"{where}: field '{key}' must be one line without control characters")
+    return value
 
 
 def load_experiment(path: Path) -> Experiment:
     """Reads and checks an experiment file; raises ExperimentError naming the file and field."""
     where = str(path)
     try:
-        obj = json.loads(path.read_text())
+        obj = json.loads(path.read_bytes().decode("utf-8"))
     except FileNotFoundError:
         raise ExperimentError(f"{where}: no such experiment file") from None
+    except (IsADirectoryError, NotADirectoryError):
+        raise ExperimentError(f"{where}: not an experiment file (not a regular file)") from None
+    except OSError as e:
+        raise ExperimentError(f"{where}: cannot read it: {e.strerror or e}", 5) from None
+    except UnicodeDecodeError as e:
+        raise ExperimentError(f"{where}: not valid JSON (not UTF-8 at byte {e.start})") from None
     except json.JSONDecodeError as e:
         raise ExperimentError(f"{where}: not valid JSON ({e.msg} at line {e.lineno})") from None
+    except RecursionError:
+        raise ExperimentError(f"{where}: not valid JSON (nested too deeply)") from None
     if not isinstance(obj, dict):
         raise ExperimentError(f"{where}: must be a JSON object")
     name = _field(obj, "name", str, where)
@@ -84,20 +143,24 @@ def load_experiment(path: Path) -> Experiment:
         raise ExperimentError(f"{where}: field 'name' is '{name}' but the file is {path.name}")
     profiles_obj = _field(obj, "profiles", dict, where)
     kind = obj.get("kind", "benchmark")
-    if kind not in KINDS:
+    if not isinstance(kind, str) or kind not in KINDS:
         raise ExperimentError(f"{where}: field 'kind' must be one of {', '.join(KINDS)}")
     profiles = {p: _profile(profiles_obj, p, where, kind) for p in MIN_REPETITIONS}
     output = _field(obj, "output", str, where)
-    if not output.endswith(".json") or "/" in output:
+    if not output.endswith(".json") or not FILE_NAME.fullmatch(output):
         raise ExperimentError(f"{where}: field 'output' must be a file name ending in .json")
+    binary = _field(obj, "binary", str, where)
+    if not FILE_NAME.fullmatch(binary):
+        raise ExperimentError(f"{where}: field 'binary' must name a file of the build's bin "
+                              f"folder, not the path {binary!r}")
     return Experiment(
         name=name,
         kind=kind,
-        binary=_field(obj, "binary", str, where),
-        description=_field(obj, "description", str, where),
+        binary=binary,
+        description=_text(obj, "description", where),
         output=output,
         profiles=profiles,
-        filter=obj.get("filter", "."),
+        filter=_text(obj, "filter", where, default="."),
     )
 
 

@@ -34,7 +34,10 @@ def test_shipped_experiment_files_are_valid(path: Path) -> None:
 
 def write(tmp_path: Path, obj: object, name: str = "homework_table") -> Path:
     path = tmp_path / f"{name}.json"
-    path.write_text(obj if isinstance(obj, str) else json.dumps(obj))
+    if isinstance(obj, bytes):
+        path.write_bytes(obj)
+    else:
+        path.write_text(obj if isinstance(obj, str) else json.dumps(obj))
     return path
 
 
@@ -64,6 +67,24 @@ def broken(**changes: object) -> dict:
     (broken(profiles__full__args={"spheres": []}), "field 'args.spheres' must be a non-empty list"),
     (broken(output="../elsewhere.json"), "field 'output' must be a file name"),
     (broken(kind="shell"), "field 'kind' must be one of"),
+    (broken(kind=["benchmark"]), "field 'kind' must be one of"),
+    (b'{"name": "\xff"}', "not valid JSON (not UTF-8 at byte 10)"),
+    ("[" * 100000, "not valid JSON"),
+    # What reaches the binary's command line: Google Benchmark's flags are the runner's.
+    (broken(profiles__quick__args={"benchmark_out": ["/tmp/x.json"]}), "'args.benchmark_out' is Google Benchmark's"),
+    (broken(profiles__full__args={"benchmark_format": ["json"]}), "'args.benchmark_format' is Google Benchmark's"),
+    (broken(profiles__quick__args={"Benchmark_out": ["x"]}), "'args.Benchmark_out' is not a flag name"),
+    (broken(profiles__quick__args={"spheres=1 --benchmark_out": [1]}), "is not a flag name"),
+    (broken(profiles__quick__args={"modes": ["warm,cold"]}), "'warm,cold' is not a name"),
+    (broken(profiles__quick__args={"modes": ["warm --benchmark_out=x"]}), "is not a name"),
+    (broken(binary="/bin/sh"), "field 'binary' must name a file of the build's bin folder, not the path '/bin/sh'"),
+    (broken(binary="../../bin/sh"), "field 'binary' must name a file"),
+    (broken(binary=".."), "field 'binary' must name a file"),
+    (broken(output=".hidden.json"), "field 'output' must be a file name"),
+    (broken(profiles__quick__min_time=float("nan")), "field 'min_time' must be a finite number"),
+    (broken(profiles__quick__min_time=float("inf")), "field 'min_time' must be a finite number"),
+    (broken(description="two\nlines"), "field 'description' must be one line"),
+    (broken(filter=[".*"]), "field 'filter' must be str"),
 ])
 def test_a_broken_file_is_named_with_its_field(tmp_path: Path, obj: object, words: str) -> None:
     path = write(tmp_path, obj)
@@ -73,6 +94,18 @@ def test_a_broken_file_is_named_with_its_field(tmp_path: Path, obj: object, word
     result = run_py(str(path), "--check", "--results", str(tmp_path))
     assert result.returncode == 2
     assert result.stderr.count("\n") == 1 and words in result.stderr
+
+
+def test_a_folder_given_as_an_experiment_file_is_refused(tmp_path: Path) -> None:
+    result = run_py(str(tmp_path), "--check", "--results", str(tmp_path))
+    assert result.returncode == 2
+    assert result.stderr == f"run.py: {tmp_path}: not an experiment file (not a regular file)\n"
+
+
+def test_the_shipped_files_give_the_binary_only_its_own_flags() -> None:
+    for path in SHIPPED:
+        for profile in load_experiment(path).profiles.values():
+            assert not any(key.startswith("benchmark") for key in profile.args), path
 
 
 def test_an_unknown_experiment_is_refused(tmp_path: Path) -> None:

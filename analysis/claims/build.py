@@ -3,8 +3,8 @@ breakpoint of 8, (h) longest-axis cuts."""
 from __future__ import annotations
 
 from analysis import stats
-from analysis.claims.claim import (HYPOTHESES, Claim, Frames, by_n, missing, per_n_ratios,
-                                   range_text, split_text, untested)
+from analysis.claims.claim import (HYPOTHESES, Claim, Frames, by_n, compare, missing,
+                                   per_n_ratios, range_text, split_text, untested)
 from analysis.stats.cutoff import choose_cutoff
 from analysis.util import fmt
 
@@ -49,28 +49,23 @@ def claim_a(frames: Frames) -> Claim:
 
 
 def claim_b(frames: Frames) -> Claim:
-    exps = ("partition_vs_sort",)
-    if (c := missing(frames, "b", exps)):
+    c = compare(frames, "b", "partition_vs_sort", "BM_Build", "builder", "sort", "homework", ">")
+    if isinstance(c, Claim):
         return c
-    base = by_n(frames, "partition_vs_sort", "BM_Build", builder="homework")
-    sort = by_n(frames, "partition_vs_sort", "BM_Build", builder="sort")
-    res = per_n_ratios(sort, base, ">")
-    if not res:
-        return untested("b", exps, "Not tested: no N has both the homework and sort builders.")
-    verdict = stats.combine(v for _, _, v in res)
-    n, r, _ = res[-1]
+    r = c.ratio
     sentence = (f"Sorting every subarray takes {fmt.ratio_ci(r.value, r.lo, r.hi)} the time of "
-                f"the homework's quickselect at N = {fmt.count(n)} ({range_text(res)}); "
-                f"{split_text(res, 'partitioning is faster')}.")
+                f"the homework's quickselect at N = {fmt.count(c.n)} ({range_text(c.results)}); "
+                f"{split_text(c.results, 'partitioning is faster')}.")
+    base = by_n(frames, "partition_vs_sort", "BM_Build", builder="homework")
     presort = by_n(frames, "partition_vs_sort", "BM_Build", builder="presort")
     if not presort.empty:
         p = per_n_ratios(presort, base, ">")[-1]
         sentence += (f" Sorting once per axis up front takes "
                      f"{fmt.ratio_ci(p[1].value, p[1].lo, p[1].hi)} at N = {fmt.count(p[0])}.")
-    if verdict == stats.SUPPORTED and r.lo < 1.5:
+    if c.verdict == stats.SUPPORTED and r.lo < 1.5:
         sentence += " Faster, though under 1.5× is not what \"much\" suggests."
-    return Claim("b", HYPOTHESES["b"], verdict, f"sort ÷ quickselect build, N = {fmt.count(n)}",
-                 r.value, r.lo, r.hi, sentence, exps)
+    return Claim("b", HYPOTHESES["b"], c.verdict, f"sort ÷ quickselect build, N = {fmt.count(c.n)}",
+                 r.value, r.lo, r.hi, sentence, ("partition_vs_sort",))
 
 
 def claim_c(frames: Frames) -> Claim:

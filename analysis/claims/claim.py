@@ -71,6 +71,34 @@ def per_n_ratios(variant: pd.DataFrame, baseline: pd.DataFrame,
     return out
 
 
+@dataclass(frozen=True)
+class Comparison:
+    """A variant's time over a baseline's at every N both have: per-N ratios and verdicts, their
+    combined verdict, and the largest N's ratio (the one a claim reports)."""
+    results: list[tuple[int, stats.Estimate, str]]
+    verdict: str
+    n: int
+    ratio: stats.Estimate
+
+
+def compare(frames: Frames, key: str, experiment: str, family: str, field: str, variant: str,
+            baseline: str, predicted: str) -> Comparison | Claim:
+    """`variant` against `baseline` (values of `field`) in one experiment's `family` rows, or
+    the 'not tested' claim saying what is missing."""
+    exps = (experiment,)
+    if (absent := missing(frames, key, exps)):
+        return absent
+    rows = {name: by_n(frames, experiment, family, **{field: name}) for name in (variant, baseline)}
+    for name, df in rows.items():
+        if df.empty:
+            return untested(key, exps, f"Not tested: {experiment} has no {name} rows.")
+    res = per_n_ratios(rows[variant], rows[baseline], predicted)
+    if not res:
+        return untested(key, exps, f"Not tested: no N has both {variant} and {baseline}.")
+    n, r, _ = res[-1]
+    return Comparison(res, stats.combine(v for _, _, v in res), n, r)
+
+
 def ns_where(results: list[tuple[int, stats.Estimate, str]], verdict: str) -> list[int]:
     return [n for n, _, v in results if v == verdict]
 

@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 
 from analysis import stats
-from analysis.claims.claim import (HYPOTHESES, NAN, Claim, Frames, by_n, missing, per_n_ratios,
-                                   range_text, split_text, untested)
+from analysis.claims.claim import (HYPOTHESES, NAN, Claim, Frames, by_n, compare, missing,
+                                   per_n_ratios, range_text, split_text, untested)
 from analysis.tables.power_of_two import kind
 from analysis.tables.slab_micro import per_test
 from analysis.util import fmt
@@ -57,51 +57,35 @@ def claim_d(frames: Frames) -> Claim:
 
 
 def claim_e(frames: Frames) -> Claim:
-    exps = ("slab_test",)
-    if (c := missing(frames, "e", exps)):
+    c = compare(frames, "e", "slab_test", "BM_Trace", "slab", "smits", "williams", ">")
+    if isinstance(c, Claim):
         return c
-    will = by_n(frames, "slab_test", "BM_Trace", slab="williams")
-    smits = by_n(frames, "slab_test", "BM_Trace", slab="smits")
-    if smits.empty:
-        return untested("e", exps, "Not tested: slab_test has no smits rows.")
-    res = per_n_ratios(smits, will, ">")
-    if not res:
-        return untested("e", exps, "Not tested: no N has both smits and williams traces.")
-    verdict = stats.combine(v for _, _, v in res)
-    n, r, _ = res[-1]
+    r = c.ratio
     sentence = (f"In place, Smits's branchy test traces in {fmt.ratio_ci(r.value, r.lo, r.hi)} "
-                f"the time of Williams's at N = {fmt.count(n)} ({range_text(res)}); "
-                f"{split_text(res, 'Williams is faster')}.")
+                f"the time of Williams's at N = {fmt.count(c.n)} ({range_text(c.results)}); "
+                f"{split_text(c.results, 'Williams is faster')}.")
     micro = per_test(frames["slab_test"])
     ms, mw = micro[micro["slab"] == "smits"], micro[micro["slab"] == "williams"]
     if not ms.empty and not mw.empty:
         m = stats.ratio_ci(ms["seconds_per_test"], mw["seconds_per_test"])
         sentence += (f" Over the micro-benchmark's batches (all hit rates) Smits takes "
                      f"{fmt.ratio_ci(m.value, m.lo, m.hi)} the time per test.")
-    return Claim("e", HYPOTHESES["e"], verdict, f"smits ÷ williams trace, N = {fmt.count(n)}",
-                 r.value, r.lo, r.hi, sentence, exps)
+    return Claim("e", HYPOTHESES["e"], c.verdict, f"smits ÷ williams trace, N = {fmt.count(c.n)}",
+                 r.value, r.lo, r.hi, sentence, ("slab_test",))
 
 
 def claim_f(frames: Frames) -> Claim:
-    exps = ("traversal",)
-    if (c := missing(frames, "f", exps)):
+    c = compare(frames, "f", "traversal", "BM_Trace", "traversal", "stack", "recursive", "<")
+    if isinstance(c, Claim):
         return c
-    rec = by_n(frames, "traversal", "BM_Trace", traversal="recursive")
-    stack = by_n(frames, "traversal", "BM_Trace", traversal="stack")
-    if stack.empty:
-        return untested("f", exps, "Not tested: traversal has no stack rows.")
-    res = per_n_ratios(stack, rec, "<")
-    if not res:
-        return untested("f", exps, "Not tested: no N has both stack and recursive traces.")
-    verdict = stats.combine(v for _, _, v in res)
-    n, r, _ = res[-1]
+    r = c.ratio
     df = by_n(frames, "traversal", "BM_Trace")
-    at = df[df["n"] == n].groupby("traversal")["seconds"].median()
+    at = df[df["n"] == c.n].groupby("traversal")["seconds"].median()
     sentence = (f"The explicit-stack traversal traces in {fmt.ratio_ci(r.value, r.lo, r.hi)} the "
-                f"time of the recursive one at N = {fmt.count(n)} ({range_text(res)}); "
-                f"{split_text(res, 'the stack is faster')}. Fastest there: {at.idxmin()}.")
-    return Claim("f", HYPOTHESES["f"], verdict, f"stack ÷ recursive trace, N = {fmt.count(n)}",
-                 r.value, r.lo, r.hi, sentence, exps)
+                f"time of the recursive one at N = {fmt.count(c.n)} ({range_text(c.results)}); "
+                f"{split_text(c.results, 'the stack is faster')}. Fastest there: {at.idxmin()}.")
+    return Claim("f", HYPOTHESES["f"], c.verdict, f"stack ÷ recursive trace, N = {fmt.count(c.n)}",
+                 r.value, r.lo, r.hi, sentence, ("traversal",))
 
 
 def claim_g(frames: Frames) -> Claim:

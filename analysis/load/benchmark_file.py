@@ -11,10 +11,11 @@ from pathlib import Path
 import pandas as pd
 
 from analysis.load import experiment_spec, registries
-from analysis.load.errors import LoadError
+from analysis.load.errors import LoadError, ReadError
 from analysis.load.grid import check_grid
 from analysis.load.names import parse_name, strip_timing
 from analysis.load.needs import check_needs
+from analysis.load.validate import check_run
 
 SCHEMA = "1"
 UNIT_SECONDS = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
@@ -44,7 +45,9 @@ def read_json(path: Path) -> object:
     except FileNotFoundError:
         raise LoadError(f"{path}: no such results file") from None
     except OSError as e:
-        raise LoadError(f"{path}: cannot be read ({e.strerror})") from None
+        raise ReadError(f"{path}: cannot be read ({e.strerror or e})") from None
+    except UnicodeDecodeError:
+        raise LoadError(f"{path}: not valid JSON (not UTF-8 text)") from None
     try:
         return json.loads(text)
     except json.JSONDecodeError as e:
@@ -89,6 +92,7 @@ def rows_of(path: Path, benchmarks: list) -> list[dict]:
         name = str(b.get("run_name", b.get("name", "?")))
         if b.get("error_occurred"):
             raise LoadError(f"{path}: benchmark {name} failed: {b.get('error_message', '')}")
+        check_run(path, name, b, RUN_KEYS)
         try:
             rows.append(_row(b, name))
         except (KeyError, ValueError, TypeError) as e:
@@ -133,6 +137,7 @@ def load_file(path: Path, experiment: str | None = None, profile: str | None = N
     name = str(context["bvhlab_experiment"])
     if grids is not None:
         run_profile = str(context.get("bvhlab_profile"))
-        check_grid(path, df, experiment_spec.profile_args(grids, name, run_profile))
+        profile_args = experiment_spec.profile_args(grids, name, run_profile)
+        check_grid(path, df, experiment_spec.recorded_args(path, context, profile_args))
     check_needs(path, df, name)
     return Loaded(name, path, df, context, recorded)

@@ -8,7 +8,7 @@ import pytest
 
 from analysis.conftest import EXPERIMENTS, QUICK, TINY
 from analysis.load.benchmark_file import load_file
-from analysis.load.errors import LoadError
+from analysis.load.errors import LoadError, ReadError
 from analysis.load.names import parse_name
 
 
@@ -136,3 +136,18 @@ def test_grid_is_checked_only_when_asked(tmp_path):
     load_file(TINY / "partition_vs_sort.json")
     with pytest.raises(LoadError, match="missing"):
         load_file(TINY / "partition_vs_sort.json", grids=EXPERIMENTS)
+
+
+def test_a_file_that_is_not_text_or_cannot_be_read(tmp_path, monkeypatch):
+    p = tmp_path / "partition_vs_sort.json"
+    p.write_bytes(b"\xff\xfe{\x00")
+    with pytest.raises(LoadError) as e:
+        load_file(p)
+    assert "not valid JSON (not UTF-8 text)" in _one_line(e.value, p)
+    p.write_text("{}")
+
+    def refuse(self, *args, **kwargs):
+        raise PermissionError(13, "Permission denied", str(self))
+    monkeypatch.setattr(Path, "read_text", refuse)
+    with pytest.raises(ReadError, match=f"^{p}: cannot be read \\(Permission denied\\)$"):
+        load_file(p)

@@ -1,8 +1,10 @@
-"""Checks a results file against its experiment file: every N and every named value the profile
-asks for was measured.
+"""Checks a results file against its experiment file: every N and every named value the run
+asked for was measured.
 
-The experiment file's profile lists `spheres` (the N) and value lists (`builders`, `cutoffs`,
-`slabs`, ...; field `cutoff` for `cutoffs`). `<value>_max_spheres: [L]` measures the
+A run's arguments are the experiment file's profile and, for every list the profile leaves out,
+the binary's default (every registered variant, usually), which the binary records in its
+results' context as `bvhlab_args`. They hold `spheres` (the N) and value lists (`builders`,
+`cutoffs`, `slabs`, ...; field `cutoff` for `cutoffs`). `<value>_max_spheres: [L]` measures the
 configurations holding `<value>` only up to L; another `..._up_to: [L]` lets any configuration
 stop at L. Every other configuration is measured at every N.
 """
@@ -20,7 +22,7 @@ NAMED_LIMIT = "_max_spheres"
 ANY_LIMIT = "_up_to"
 
 
-def _field_of(arg: str, columns: set[str]) -> str | None:
+def field_of(arg: str, columns: set[str]) -> str | None:
     if arg in columns:
         return arg
     if arg.endswith("s") and arg[:-1] in columns:
@@ -71,7 +73,7 @@ def _check_sizes(path: Path, df: pd.DataFrame, args: dict) -> None:
 def _check_values(path: Path, df: pd.DataFrame, args: dict) -> None:
     columns = set(df.columns)
     for arg, wanted in args.items():
-        field = _field_of(arg, columns - {"n"}) if arg != SIZES else None
+        field = field_of(arg, columns - {"n"}) if arg != SIZES else None
         if field is None:
             continue
         for family, group in df[df[field].notna()].groupby("family", sort=False):

@@ -23,6 +23,14 @@ def _load(tmp_path: Path, experiment: str, data: dict, grids: Path = EXPERIMENTS
     return path, lambda: load_file(path, grids=grids)
 
 
+def _with_args(data: dict, **args: list) -> dict:
+    """A results file whose binary recorded these arguments besides its own."""
+    recorded = json.loads(data["context"]["bvhlab_args"])
+    recorded.update({k: [str(v) for v in vs] for k, vs in args.items()})
+    data["context"]["bvhlab_args"] = json.dumps(recorded)
+    return data
+
+
 def _grids_with(tmp_path: Path, experiment: str, **args: list) -> Path:
     """A copy of the fixtures' experiment file with some quick-profile args changed."""
     folder = tmp_path / "experiments"
@@ -57,7 +65,8 @@ def test_a_missing_largest_n_is_named(tmp_path):
 
 def test_an_n_the_file_does_not_list_is_named(tmp_path):
     grids = _grids_with(tmp_path, "split_axis", spheres=[10000])
-    _, load = _load(tmp_path, "split_axis", _without("split_axis", lambda n: False), grids)
+    data = _with_args(_without("split_axis", lambda n: False), spheres=[10000])
+    _, load = _load(tmp_path, "split_axis", data, grids)
     with pytest.raises(LoadError, match="measures N = 100000, which the experiment file's spheres"):
         load()
 
@@ -79,7 +88,7 @@ def test_configurations_measured_only_up_to_their_limit(tmp_path, experiment, li
     grids = _grids_with(tmp_path, experiment, **limit)
     bound = next(v[0] for k, v in limit.items() if k.endswith("_max_spheres"))
     above = lambda name: int(name.split("/n:")[1].split("/")[0]) > bound  # noqa: E731
-    data = json.loads((QUICK / f"{experiment}.json").read_text())
+    data = _with_args(json.loads((QUICK / f"{experiment}.json").read_text()), **limit)
     if shorter is None:  # a cold4k configuration, made from the cold one up to the limit
         extra = [dict(b, name=b["name"].replace("mode:cold/", "mode:cold4k/"),
                       run_name=b["run_name"].replace("mode:cold/", "mode:cold4k/"))
@@ -98,8 +107,43 @@ def test_configurations_measured_only_up_to_their_limit(tmp_path, experiment, li
 
 def test_any_configuration_may_stop_at_an_up_to_limit(tmp_path):
     grids = _grids_with(tmp_path, "embree", builds_up_to=[10000])
-    data = _without("embree", lambda n: "BM_Build/builder:sah_sweep/" in n and "/n:100000" in n)
+    data = _with_args(_without("embree", lambda n: "BM_Build/builder:sah_sweep/" in n
+                               and "/n:100000" in n), builds_up_to=[10000])
     _load(tmp_path, "embree", data, grids)[1]()
-    below = _without("embree", lambda n: "BM_Build/builder:sah_sweep/" in n and "/n:10000/" in n)
+    below = _with_args(_without("embree", lambda n: "BM_Build/builder:sah_sweep/" in n
+                                and "/n:10000/" in n), builds_up_to=[10000])
     with pytest.raises(LoadError, match="BM_Build/builder:sah_sweep/n:10000 missing"):
         _load(tmp_path, "embree", below, grids)[1]()
+
+
+def test_a_default_list_is_checked_as_the_binary_recorded_it(tmp_path):
+    """slab_test's experiment file leaves the box tests to the binary (every registered one);
+    the binary records which it measured, and a run that lacks one is named."""
+    data = _with_args(_without("slab_test", lambda n: "slab:simd/" in n),
+                      slabs=["williams", "smits", "minmax", "minmax_robust", "simd"])
+    with pytest.raises(LoadError, match=r"benchmark BM_\w+/slab:simd/.* missing"):
+        _load(tmp_path, "slab_test", data)[1]()
+
+
+def test_a_run_with_other_arguments_than_the_file_is_refused(tmp_path):
+    data = _with_args(_without("split_axis", lambda n: False), spheres=[10000, 100000, 7])
+    path, load = _load(tmp_path, "split_axis", data)
+    with pytest.raises(LoadError) as e:
+        load()
+    assert str(e.value) == (f"{path}: measured with --spheres 10000,100000,7, but the experiment "
+                            "file asks for 10000,100000: measure it again")
+
+
+@pytest.mark.parametrize("recorded, message", [
+    (None, "context lacks bvhlab_args"),
+    ("{", "context bvhlab_args is not JSON"),
+    ('{"spheres": [10000]}', "must map each flag to a list of strings"),
+])
+def test_recorded_arguments_must_be_there_and_well_formed(tmp_path, recorded, message):
+    data = _without("split_axis", lambda n: False)
+    if recorded is None:
+        del data["context"]["bvhlab_args"]
+    else:
+        data["context"]["bvhlab_args"] = recorded
+    with pytest.raises(LoadError, match=message):
+        _load(tmp_path, "split_axis", data)[1]()

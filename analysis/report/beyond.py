@@ -32,7 +32,8 @@ def embree(inp: Inputs, claims: dict[str, Claim], part: Part) -> list[str]:
             "and run, one thread: each bvhlab configuration as a ratio to Embree, builds to its "
             "medium-quality build, traces to its fastest mode at that N (single rays "
             "`rtcIntersect1` or 16-ray packets `rtcIntersect16`). Image agreement: the share of "
-            "pixels whose hit sphere is Embree's." + with_modern, "",
+            "pixels where Embree hits the same sphere at a t within 1e-4 of bvhlab's (relative), "
+            "or misses too." + with_modern, "",
             *_show(part, table_embree, fig_embree, t, "bvhlab against Embree"), "",
             "**Speed goals against Embree**:", "",
             goals.checklist(table_embree.goals_of(t))]

@@ -11,7 +11,8 @@ import pandas as pd
 
 from analysis.load import paths
 from analysis.load.benchmark_file import Loaded
-from analysis.load.machine import MachineResults, load_all_machines, load_machine
+from analysis.load.machine import (MachineResults, load_all_machines, load_machine,
+                                   unknown_experiment)
 from analysis.load.needs import EXPERIMENTS
 from analysis.load.process_times import load_process_times
 from analysis.load.registries import Registries
@@ -31,6 +32,7 @@ class Inputs:
     images: Path              # the C++ tool's renders, heatmaps and hierarchy drawings
     image_files: tuple[str, ...]
     images_link: str          # the images folder relative to the report
+    skipped: tuple[str, ...] = ()  # results files left out, one line each
 
     @property
     def frames(self) -> dict[str, pd.DataFrame | None]:
@@ -52,16 +54,25 @@ class Inputs:
         return paths.results_file(self.results, self.machine, self.profile, experiment)
 
 
+def _process_times(results: Path, machine: str, profile: str,
+                   grids: Path) -> tuple[Loaded | None, list[str]]:
+    path = paths.process_times_file(results, machine, profile)
+    if path.exists() and (why := unknown_experiment(path, grids)) is not None:
+        return None, [why]
+    return load_process_times(path, profile, grids), []
+
+
 def load_inputs(results: Path, machine: str, asked: str, profile: str, out: Path,
                 images: Path, grids: Path = paths.EXPERIMENTS) -> Inputs:
     """Loads everything first, so a LoadError stops the report before anything is written."""
     ours = load_machine(results, machine, profile, grids)
     others = {m: r for m, r in load_all_machines(results, profile, grids).items() if m != machine}
+    process, process_skipped = _process_times(results, machine, profile, grids)
+    skipped = (*ours.skipped, *process_skipped, *(s for r in others.values() for s in r.skipped))
     files = tuple(sorted(p.name for p in images.glob("*.png"))) if images.is_dir() else ()
     return Inputs(results=results, machine=machine, asked=asked, profile=profile, ours=ours,
-                  others=others,
-                  process=load_process_times(paths.process_times_file(results, machine, profile),
-                                             profile, grids),
+                  others=others, process=process,
                   tuned=load_tuned(paths.tuned_file(results, machine)), images=images,
                   image_files=files,
-                  images_link=Path(os.path.relpath(images.resolve(), out.resolve())).as_posix())
+                  images_link=Path(os.path.relpath(images.resolve(), out.resolve())).as_posix(),
+                  skipped=skipped)

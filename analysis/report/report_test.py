@@ -102,7 +102,7 @@ def test_a_machine_without_results_reports_the_committed_ones(made, tmp_path, ca
     code, err = _run(made["results"], out, made["images"], capsys, machine="elsewhere")
     assert code == 0
     assert err.strip().splitlines() == [
-        "report: no results for machine elsewhere; reporting machine vm's committed results"]
+        "analysis.report: no results for machine elsewhere; reporting machine vm's committed results"]
     md = (out / "report.md").read_text()
     top = md.split("## 1. Method")[0]
     assert "machine `vm`'s committed results, not `elsewhere`'s" in top
@@ -117,9 +117,9 @@ def test_a_results_file_without_registries_is_one_line(made, tmp_path, capsys):
     del data["context"]["bvhlab_traversals"]
     path.write_text(json.dumps(data))
     code, err = _run(results, tmp_path / "out", made["images"], capsys)
-    assert code == 1
+    assert code == 2
     assert err.strip().splitlines() == [
-        f"report: {path}: context lacks bvhlab_traversals (written before runs recorded their "
+        f"analysis.report: {path}: context lacks bvhlab_traversals (written before runs recorded their "
         "registries: measure it again)"]
 
 
@@ -268,7 +268,8 @@ def test_failures_leave_the_previous_report(made, tmp_path, capsys, breaker):
     code, err = _run(results, out, made["images"], capsys)
     assert code != 0
     lines = err.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("report: ") and named in lines[0]
+    assert len(lines) == 1 and lines[0].startswith("analysis.report: ") and named in lines[0]
     after = {p.relative_to(out): p.read_bytes() for p in out.rglob("*") if p.is_file()}
     assert after == before
-    assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []
+    # Only the lock, which stays as results/.measure.lock does: no temporary file or folder.
+    assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] in ([], [".out.report.lock"])

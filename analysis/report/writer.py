@@ -36,15 +36,28 @@ def write_figure(fig: Figure, stem: Path) -> list[Path]:
 
 
 def _swap_in(work: Path, out: Path) -> None:
-    """Moves each generated item of `work` into `out`, the old one aside first."""
+    """Moves each generated item of `work` into `out`, the old one aside first; when a move
+    fails, puts back what was moved, so `out` holds all of the old report or all of the new."""
     out.mkdir(parents=True, exist_ok=True)
-    for name in GENERATED:
-        new, old, aside = work / name, out / name, work / f".old-{name}"
-        if not new.exists():
-            continue
-        if old.exists():
-            os.replace(old, aside)
-        os.replace(new, old)
+    moved: list[tuple[str, bool, bool]] = []  # (name, old one set aside, new one in place)
+    try:
+        for name in GENERATED:
+            new, old, aside = work / name, out / name, work / f".old-{name}"
+            if not new.exists():
+                continue
+            had_old = old.exists() or old.is_symlink()
+            if had_old:
+                os.replace(old, aside)
+            moved.append((name, had_old, False))
+            os.replace(new, old)
+            moved[-1] = (name, had_old, True)
+    except BaseException:
+        for name, had_old, placed in reversed(moved):
+            if placed:
+                os.replace(out / name, work / name)
+            if had_old:
+                os.replace(work / f".old-{name}", out / name)
+        raise
 
 
 def _write_all(report: Part, work: Path, out: Path, title: str) -> None:

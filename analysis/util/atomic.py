@@ -24,17 +24,26 @@ def _mode_for(path: Path) -> int:
 
 
 def _temporary_beside(path: Path) -> Path:
-    handle, name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    # .NAME.PID.XXXXXXXX.tmp: the writer's PID tells a later run whether it is stale.
+    handle, name = tempfile.mkstemp(prefix=f".{path.name}.{os.getpid()}.", suffix=".tmp",
+                                    dir=path.parent)
     try:
         os.fchmod(handle, _mode_for(path))
+    except BaseException:
+        os.unlink(name)
+        raise
     finally:
         os.close(handle)
     return Path(name)
 
 
 def _fsync_file(path: Path) -> None:
-    with open(path, "rb+") as handle:
-        os.fsync(handle.fileno())
+    # Read-only suffices for fsync, and works when the mode copied from the old file is 0444.
+    handle = os.open(path, os.O_RDONLY)
+    try:
+        os.fsync(handle)
+    finally:
+        os.close(handle)
 
 
 def _fsync_directory(directory: Path) -> None:
@@ -67,7 +76,10 @@ def atomic_path(path: Path) -> Iterator[Path]:
         _fsync_file(temporary)
         os.replace(temporary, path)
     except BaseException as error:
-        temporary.unlink(missing_ok=True)
+        try:
+            temporary.unlink(missing_ok=True)
+        except OSError:
+            pass  # the error that brought us here is the one to report
         if isinstance(error, OSError) and str(path) not in str(error):
             raise OSError(f"{path}: cannot write: {error.strerror or error}") from error
         raise

@@ -7,9 +7,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
+#include <string_view>
 
 #include "cli/exit_code.h"
-#include "cli/help_formatter.h"
 #include "context.h"
 
 namespace bvhlab::bench {
@@ -30,11 +30,19 @@ std::vector<std::string> split(const std::string& text) {
   return items;
 }
 
-constexpr const char* kExitCodes =
-    "Exit status:\n"
-    "  0  success\n"
-    "  2  usage: a bad flag or value (nothing was timed)\n"
-    "  3  verification failure: a variant's image disagreed with its reference\n";
+std::string program_of(const char* argv0) {
+  return std::filesystem::path(argv0).filename().string();
+}
+
+/* fn(), its UsageError the end of the run. */
+template <class Fn>
+void or_exit(Fn&& fn) {
+  try {
+    fn();
+  } catch (const cli::UsageError& e) {
+    usage_error(e.what());
+  }
+}
 
 }  // namespace
 
@@ -43,20 +51,34 @@ void usage_error(const std::string& message) {
   std::exit(int(cli::ExitCode::usage));
 }
 
-ExperimentArgs::ExperimentArgs(int argc, char** argv) {
-  const std::string program = std::filesystem::path(argv[0]).filename().string();
-  bool version = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    help_ = help_ || arg == "-h" || arg == "--help";
-    version = version || arg == "--version";
-  }
-  if (version && !help_) {
-    std::printf("%s (bvhlab %s)\ncommit %s (the source tree's, as the results record it)\n"
-                "compiler: %s\nflags: %s\n",
-                program.c_str(), BVHLAB_VERSION, git_commit().c_str(), compiler().c_str(),
-                compiler_flags().c_str());
+ExperimentArgs::ExperimentArgs(int argc, char** argv)
+    : options_(program_of(argv[0]),
+               program_of(argv[0]) + ": the experiment's own flags, each a comma-separated " +
+                   "list; Google Benchmark's (--benchmark_NAME=VALUE) are listed after them.") {
+  const std::string program = program_of(argv[0]);
+  const cli::Options::Request request =
+      cli::Options::requested(std::vector<std::string>(argv + 1, argv + argc));
+  help_ = request == cli::Options::Request::help;
+  if (request == cli::Options::Request::version) {
+    std::printf(
+        "%s (bvhlab %s)\ncommit %s (the source tree's, as the results record it)\n"
+        "compiler: %s\nflags: %s\n",
+        program.c_str(), BVHLAB_VERSION, git_commit().c_str(), compiler().c_str(),
+        compiler_flags().c_str());
     std::exit(0);
+  }
+  // The results' own keys (bvhlab_args, bvhlab_experiment, ...) say what was run; Google
+  // Benchmark would let a --benchmark_context=bvhlab_...=... given first stand in their place.
+  // Only the profile is the runner's to say.
+  constexpr std::string_view kContext = "--benchmark_context=";
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    if (!arg.starts_with(kContext)) continue;
+    for (const std::string& pair : split(std::string(arg.substr(kContext.size())))) {
+      const std::string key = pair.substr(0, pair.find('='));
+      if (key.starts_with("bvhlab_") && key != "bvhlab_profile")
+        usage_error("--benchmark_context may not set bvhlab's own key " + key);
+    }
   }
   // Google Benchmark would answer --help itself, without the experiment's flags.
   std::vector<char*> rest{argv[0]};
@@ -65,45 +87,14 @@ ExperimentArgs::ExperimentArgs(int argc, char** argv) {
       rest.push_back(argv[i]);
   int rest_count = int(rest.size());
   benchmark::Initialize(&rest_count, rest.data());
-  args_.assign(rest.begin(), rest.begin() + rest_count);
-
-  app_.name(program);
-  app_.description(program + ": the experiment's own flags, each a comma-separated list; " +
-                   "Google Benchmark's (--benchmark_NAME=VALUE) are listed after them.");
-  cli::use_wrapped_help(app_);
-  app_.set_help_flag();  // found above, so that it wins over everything else
-  app_.allow_extras();   // refused by reject_unused, once every flag is declared
-  const std::string help = "print this help and stop";
-  const std::string version_help = "print the version, commit, compiler and flags, and stop";
-  app_.add_flag("-h,--help", help);
-  app_.add_flag("--version", version_help);
+  args_.assign(rest.begin() + 1, rest.begin() + rest_count);
+  options_.flag("version", "print the version, commit, compiler and flags, and stop");
 }
 
 const std::string& ExperimentArgs::declare(const std::string& name, const std::string& help) {
-  std::string& slot = given_[name];
-  app_.add_option("--" + name, slot, help)
-      ->type_name("LIST")
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
-  if (!help_) parse();
-  return slot;
-}
-
-void ExperimentArgs::parse() {
-  // CLI11 takes the word after a flag as its value whatever it is; a list never starts "--".
-  for (std::size_t i = 1; i < args_.size(); ++i) {
-    const std::string name = args_[i].substr(0, args_[i].find('='));
-    if (!app_.get_option_no_throw(name) || name == "--version" || args_[i].size() > name.size())
-      continue;
-    if (i + 1 == args_.size() || args_[i + 1].starts_with("--"))
-      usage_error("flag " + name + " needs a value");
-  }
-  std::vector<const char*> argv;
-  for (const std::string& arg : args_) argv.push_back(arg.c_str());
-  try {
-    app_.parse(int(argv.size()), argv.data());
-  } catch (const CLI::ParseError& e) {
-    usage_error(std::string(e.what()) + " (see --help)");
-  }
+  options_.value(name, "", "LIST", help);
+  if (!help_) or_exit([&] { options_.parse_declared(args_); });
+  return options_.text(name);
 }
 
 std::vector<uint64_t> ExperimentArgs::integers(const std::string& name,
@@ -115,7 +106,11 @@ std::vector<uint64_t> ExperimentArgs::integers(const std::string& name,
       declare(name, "whole numbers from " + std::to_string(lo) + " to " +
                         (hi == UINT64_MAX ? std::string("any") : std::to_string(hi)) +
                         " (default " + joined(shown) + ")");
-  if (!app_.get_option("--" + name)->count()) return fallback;
+  std::vector<std::string>& used = used_.emplace_back(name, std::vector<std::string>{}).second;
+  if (!options_.given(name)) {
+    for (uint64_t x : fallback) used.push_back(std::to_string(x));
+    return fallback;
+  }
   std::vector<uint64_t> out;
   for (const std::string& item : split(text)) {
     uint64_t x = 0;
@@ -126,33 +121,71 @@ std::vector<uint64_t> ExperimentArgs::integers(const std::string& name,
     out.push_back(x);
   }
   if (out.empty()) usage_error("--" + name + " is empty");
+  for (uint64_t x : out) used.push_back(std::to_string(x));
   return out;
 }
 
 std::vector<std::string> ExperimentArgs::words(const std::string& name,
                                                std::vector<std::string> fallback) {
   const std::string& text = declare(name, "names (default " + joined(fallback) + ")");
-  if (!app_.get_option("--" + name)->count()) return fallback;
+  if (!options_.given(name)) {
+    used_.emplace_back(name, fallback);
+    return fallback;
+  }
   std::vector<std::string> out = split(text);
   for (const std::string& item : out)
     if (item.empty()) usage_error("--" + name + " has an empty item");
   if (out.empty()) usage_error("--" + name + " is empty");
+  used_.emplace_back(name, out);
   return out;
+}
+
+std::string ExperimentArgs::used_json() const {
+  const auto quoted = [](const std::string& text) {
+    std::string out = "\"";
+    for (const char c : text) {
+      if (c == '"' || c == '\\') out += '\\';
+      if (static_cast<unsigned char>(c) < 0x20) {
+        char escaped[8];
+        std::snprintf(escaped, sizeof escaped, "\\u%04x", static_cast<unsigned>(c));
+        out += escaped;
+      } else {
+        out += c;
+      }
+    }
+    return out + "\"";
+  };
+  std::string out = "{";
+  for (const auto& [name, values] : used_) {
+    if (out.size() > 1) out += ',';
+    out += quoted(name);
+    out += ":[";
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      if (i > 0) out += ',';
+      out += quoted(values[i]);
+    }
+    out += ']';
+  }
+  return out + "}";
 }
 
 void ExperimentArgs::reject_unused() {
   if (help_) {
-    std::fputs(app_.help().c_str(), stdout);
+    std::fputs(options_.help().c_str(), stdout);
     std::fputs("\nGoogle Benchmark's flags:\n", stdout);
     benchmark::PrintDefaultHelp();
-    std::printf("\n%s", kExitCodes);
+    // What a run can end with: a bad flag before anything is timed, or a variant whose image
+    // disagrees with its reference.
+    const std::string codes = cli::exit_codes_help(
+        {cli::ExitCode::success, cli::ExitCode::usage, cli::ExitCode::verification});
+    std::printf("\n%s", codes.c_str());
     std::exit(0);
   }
-  parse();
-  for (const std::string& extra : app_.remaining())
-    usage_error("unknown flag '" + extra + "' for this experiment (see --help)");
-  for (const auto& [name, text] : given_)
-    if (app_.get_option("--" + name)->count() > 1) usage_error("flag --" + name + " given twice");
+  or_exit([&] {
+    options_.parse_declared(args_);
+    options_.refuse_rest();
+  });
+  benchmark::AddCustomContext("bvhlab_args", used_json());
 }
 
 }  // namespace bvhlab::bench

@@ -1,15 +1,16 @@
 #pragma once
-// An experiment binary's command line, through CLI11: -h/--help (which wins over everything
-// else on the line), --version, Google Benchmark's --benchmark_NAME=VALUE flags, and the
-// experiment's own, "--name a,b,c" or "--name=a,b,c", declared by the calls that read them.
-// A malformed or unknown flag ends the run with one line and exit status 2.
-
-#include <CLI/CLI.hpp>
+// An experiment binary's command line: the shared one (cli/options.h: -h/--help, which wins over
+// everything else on the line, --version, one-line errors), Google Benchmark's
+// --benchmark_NAME=VALUE flags, and the experiment's own, "--name a,b,c" or "--name=a,b,c",
+// declared by the calls that read them. A malformed or unknown flag ends the run with one line
+// and exit status 2.
 
 #include <cstdint>
-#include <map>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "cli/options.h"
 
 namespace bvhlab::bench {
 
@@ -25,17 +26,21 @@ class ExperimentArgs {
   /* The comma-separated words of --name; `fallback` if not given. */
   std::vector<std::string> words(const std::string& name, std::vector<std::string> fallback);
   /* With -h or --help, prints the help (every flag the calls above declared) and exits 0;
-     otherwise fails on any flag that no call above asked for. */
+     otherwise fails on any flag that no call above asked for, and records every flag's value,
+     defaults included, in the results' context as `bvhlab_args` (a JSON object of string
+     lists), so a results file says what its run set out to measure. */
   void reject_unused();
+  /* The flags' values as read so far, defaults included, in the order they were declared: the
+     JSON object reject_unused records. */
+  std::string used_json() const;
 
  private:
   /* Declares --name and returns its text, "" if not given. */
   const std::string& declare(const std::string& name, const std::string& help);
-  void parse();
 
-  CLI::App app_;
-  std::vector<std::string> args_;             // the program's name and the experiment's flags
-  std::map<std::string, std::string> given_;  // a map's nodes stay put: CLI11 writes into them
+  cli::Options options_;
+  std::vector<std::string> args_;  // the experiment's flags, Google Benchmark's taken out
+  std::vector<std::pair<std::string, std::vector<std::string>>> used_;
   bool help_ = false;
 };
 

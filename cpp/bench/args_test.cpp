@@ -1,6 +1,7 @@
 #include "args.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <deque>
 #include <string>
@@ -29,6 +30,17 @@ TEST(ExperimentArgs, TakesValuesAfterASpaceOrAnEqualsSign) {
   args.reject_unused();
 }
 
+TEST(ExperimentArgs, RecordsEveryFlagsValueDefaultsIncluded) {
+  ExperimentArgs args = args_of({"--spheres=10,20", "--builders=a\"b"});
+  args.integers("spheres", {1});
+  args.words("slabs", {"williams", "smits"});
+  args.words("builders", {"x"});
+  args.integers("max_spheres", {UINT64_MAX});
+  EXPECT_EQ(args.used_json(),
+            R"({"spheres":["10","20"],"slabs":["williams","smits"],"builders":["a\"b"],)"
+            R"("max_spheres":["18446744073709551615"]})");
+}
+
 TEST(ExperimentArgs, LeavesGoogleBenchmarksFlagsToIt) {
   ExperimentArgs args = args_of({"--benchmark_min_time=0.01", "--spheres=5"});
   EXPECT_EQ(args.integers("spheres", {1}), (std::vector<uint64_t>{5}));
@@ -42,12 +54,15 @@ TEST(ExperimentArgsDeathTest, RefusesAnUnknownFlagWithExitStatus2) {
         args.integers("spheres", {1});
         args.reject_unused();
       },
-      testing::ExitedWithCode(2), "unknown flag '--bogus=1'");
+      testing::ExitedWithCode(2), "unknown option '--bogus=1'");
 }
 
 TEST(ExperimentArgsDeathTest, RefusesAMissingValueABadNumberAndARepeat) {
   EXPECT_EXIT(args_of({"--spheres"}).integers("spheres", {1}), testing::ExitedWithCode(2),
-              "--spheres needs a value");
+              "option '--spheres' needs a value");
+  // A flag declared later is a flag, not a value, even before it is declared.
+  EXPECT_EXIT(args_of({"--spheres", "--builders=a"}).integers("spheres", {1}),
+              testing::ExitedWithCode(2), "option '--spheres' needs a value");
   EXPECT_EXIT(args_of({"--spheres=0"}).integers("spheres", {1}), testing::ExitedWithCode(2),
               "'0' is not a whole number from 1");
   EXPECT_EXIT(
@@ -59,6 +74,18 @@ TEST(ExperimentArgsDeathTest, RefusesAMissingValueABadNumberAndARepeat) {
       testing::ExitedWithCode(2), "given twice");
 }
 
+TEST(ExperimentArgsDeathTest, RefusesAContextThatWouldStandInForTheRecordedOne) {
+  EXPECT_EXIT(args_of({"--benchmark_context=bvhlab_args={}"}), testing::ExitedWithCode(2),
+              "may not set bvhlab's own key bvhlab_args");
+  EXPECT_EXIT(args_of({"--benchmark_context=note=1,bvhlab_experiment=x"}),
+              testing::ExitedWithCode(2), "may not set bvhlab's own key bvhlab_experiment");
+}
+
+TEST(ExperimentArgs, TakesTheProfileAndOtherContextFromTheRunner) {
+  ExperimentArgs args = args_of({"--benchmark_context=bvhlab_profile=quick,note=1"});
+  args.reject_unused();
+}
+
 TEST(ExperimentArgsDeathTest, HelpWinsOverABadFlag) {
   EXPECT_EXIT(
       {
@@ -67,6 +94,19 @@ TEST(ExperimentArgsDeathTest, HelpWinsOverABadFlag) {
         args.reject_unused();
       },
       testing::ExitedWithCode(0), "");
+}
+
+TEST(ExperimentArgsDeathTest, HelpListsTheFlagsAndOnlyTheExitCodesARunCanEndWith) {
+  EXPECT_EXIT(
+      {
+        dup2(2, 1);  // the help goes to stdout; the matcher reads stderr
+        ExperimentArgs args = args_of({"--help"});
+        args.integers("spheres", {1});
+        args.reject_unused();
+      },
+      testing::ExitedWithCode(0),
+      "--spheres LIST.*Google Benchmark's flags:.*"
+      "Exit status:\n  0  success\n  2  usage: [^\n]*\n  3  verification [^\n]*\n$");
 }
 
 TEST(ExperimentArgsDeathTest, VersionPrintsTheFlagsAndStops) {

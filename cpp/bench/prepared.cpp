@@ -5,12 +5,15 @@
 #include <cstdlib>
 #include <map>
 #include <memory>
+#include <utility>
 
 #include "args.h"
 #include "bvhlab/geom/reference.h"
 #include "bvhlab/geom/rng.h"
 #include "bvhlab/scene/scene_family.h"
+#include "bvhlab/trace/frame_diff.h"
 #include "bvhlab/util/parallel.h"
+#include "cli/exit_code.h"
 
 namespace bvhlab::bench {
 
@@ -51,13 +54,13 @@ PreparedBvh prepare_bvh(uint64_t n, const BvhBuilderInfo& builder, const BvhConf
   return p;
 }
 
-const ReferenceImage& reference_image(uint64_t n, std::string_view family) {
-  static std::map<std::pair<uint64_t, std::string>, ReferenceImage> images;
+const Frame& reference_image(uint64_t n, std::string_view family) {
+  static std::map<std::pair<uint64_t, std::string>, Frame> images;
   const std::pair<uint64_t, std::string> key{n, std::string(family)};
   if (const auto it = images.find(key); it != images.end()) return it->second;
   const Prepared p = prepare(n, "homework", {}, family);
   const Camera camera;
-  const Frame frame = trace_frame(p.view(), camera, traversal_named("recursive"));
+  Frame frame = trace_frame(p.view(), camera, traversal_named("recursive"));
   // Spot-check pixels spread over the image against double-precision brute force: a budget of
   // about 3*10^7 sphere tests (a tenth of a second), and never fewer than 16 pixels. The tests
   // compare whole images with brute force; this guards the reference at sizes they cannot reach.
@@ -76,25 +79,22 @@ const ReferenceImage& reference_image(uint64_t n, std::string_view family) {
                    "bvhlab bench: the reference image at N=%llu disagrees with double-precision "
                    "brute force at pixel %zu (sphere %u, brute force %u)\n",
                    (unsigned long long)n, i, got, ref.prim);
-      std::exit(3);
+      std::exit(int(cli::ExitCode::verification));
     }
   }
-  return images[key] = {checksum(frame.hits), hit_pixels(frame.hits)};
+  return images[key] = std::move(frame);
 }
 
 void require_reference_image(std::string_view variant, uint64_t n, const Frame& frame,
                              std::string_view family) {
-  const ReferenceImage& ref = reference_image(n, family);
-  const uint64_t sum = checksum(frame.hits), hits = hit_pixels(frame.hits);
-  if (sum == ref.checksum && hits == ref.hit_pixels) return;
-  std::fprintf(
-      stderr,
-      "bvhlab bench: %.*s gives another image than the reference at N=%llu, scene %.*s (checksum "
-      "%llu, hit pixels %llu; reference %llu, %llu): not timed\n",
-      int(variant.size()), variant.data(), (unsigned long long)n, int(family.size()), family.data(),
-      (unsigned long long)sum, (unsigned long long)hits, (unsigned long long)ref.checksum,
-      (unsigned long long)ref.hit_pixels);
-  std::exit(3);
+  const FrameDiff diff = diff_frames(reference_image(n, family), frame);
+  if (diff.same()) return;
+  std::fprintf(stderr,
+               "bvhlab bench: %.*s gives another image than the reference at N=%llu, scene %.*s "
+               "(%s): not timed\n",
+               int(variant.size()), variant.data(), (unsigned long long)n, int(family.size()),
+               family.data(), diff.summary().c_str());
+  std::exit(int(cli::ExitCode::verification));
 }
 
 const BuilderInfo& builder_named(std::string_view name) {

@@ -48,17 +48,16 @@ struct PreparedBvh {
 PreparedBvh prepare_bvh(uint64_t n, const BvhBuilderInfo& builder, const BvhConfig& config = {},
                         std::string_view family = "uniform");
 
-/* The checksum and hit count of the reference image at n: the homework tree, recursive traversal
+/* The reference image at n, every pixel's sphere and t: the homework tree, recursive traversal
    and Williams test, itself checked against double-precision brute force on a sample of pixels.
-   Made once per n. Exits with status 3 if the sample disagrees. */
-struct ReferenceImage {
-  uint64_t checksum;
-  uint64_t hit_pixels;
-};
-const ReferenceImage& reference_image(uint64_t n, std::string_view family = "uniform");
+   Made once per (n, family) and kept (12 bytes a pixel). Exits with status 3 if the sample
+   disagrees. */
+const Frame& reference_image(uint64_t n, std::string_view family = "uniform");
 
-/* Exits with status 3, naming `variant`, unless `frame` is the reference image of n: a variant
-   that gives another image is never timed. */
+/* Exits with status 3 unless every pixel of `frame` has the reference image's sphere and t bit
+   for bit (every bvhlab traversal does the reference's float arithmetic): a variant that gives
+   another image is never timed. The one line names `variant`, n, the count of differing pixels
+   and the first of them. */
 void require_reference_image(std::string_view variant, uint64_t n, const Frame& frame,
                              std::string_view family = "uniform");
 

@@ -1,8 +1,14 @@
-# The command line the tools share: CLI11 help wrapped at 80 columns, the exit codes.
-add_library(bvhlab_cli STATIC help_formatter.cpp)
+# The command line every program shares (bvhlab-render's, the experiments'): options through
+# CLI11, help wrapped at 80 columns, the exit codes.
+add_library(bvhlab_cli STATIC help_formatter.cpp options.cpp)
 target_include_directories(bvhlab_cli PUBLIC ${PROJECT_SOURCE_DIR}/cpp)
 target_link_libraries(bvhlab_cli PUBLIC CLI11::CLI11)
 bvhlab_own_target(bvhlab_cli)
+
+add_executable(cli_tests exit_code_test.cpp options_test.cpp)
+target_link_libraries(cli_tests PRIVATE bvhlab_cli GTest::gtest_main)
+bvhlab_own_target(cli_tests)
+gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 
 # The commit a binary was built from, for its --version and its reports. The header is refreshed
 # on every build and rewritten only when the commit changed, so only binaries linking this

@@ -1,8 +1,11 @@
 #pragma once
-// The exit statuses of bvhlab's programs, and the failures that end a run with one of them.
+// The exit statuses of bvhlab's programs, what each means (the one account every program's help
+// prints), and the failures that end a run with one of them.
 
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace bvhlab::cli {
 
@@ -26,14 +29,37 @@ struct UsageError : Failure {
   explicit UsageError(const std::string& message) : Failure(ExitCode::usage, message) {}
 };
 
-/* The exit statuses as help text, one line each. */
-inline constexpr const char* kExitCodesHelp =
-    "Exit status:\n"
-    "  0  success\n"
-    "  1  internal error: one nothing foresaw (a bug; the message names it)\n"
-    "  2  usage: a bad option, value or combination of options (nothing was done)\n"
-    "  3  verification failure: a result disagreed with its reference\n"
-    "  4  out of memory: the run needs more memory than is available\n"
-    "  5  input/output failure: a file could not be written or read\n";
+/* What the status tells the caller, as its line of help says it. */
+constexpr std::string_view exit_code_meaning(ExitCode code) {
+  switch (code) {
+    case ExitCode::success:
+      return "success";
+    case ExitCode::internal:
+      return "internal error: one nothing foresaw (a bug; the message names it)";
+    case ExitCode::usage:
+      return "usage: a bad option, value or combination of options (nothing was done)";
+    case ExitCode::verification:
+      return "verification failure: a result disagreed with its reference";
+    case ExitCode::out_of_memory:
+      return "out of memory: the run needs more memory than is available";
+    case ExitCode::io:
+      return "input/output failure: a file could not be written or read";
+  }
+  return "";
+}
+
+/* "Exit status:" and one line for each of `codes`, in the order given: a program lists those it
+   can end with. */
+inline std::string exit_codes_help(std::initializer_list<ExitCode> codes) {
+  std::string out = "Exit status:\n";
+  for (const ExitCode code : codes)
+    (out += "  " + std::to_string(int(code)) + "  ") += std::string(exit_code_meaning(code)) + "\n";
+  return out;
+}
+
+/* Every status, for a program that can end with any of them. */
+inline const std::string kExitCodesHelp =
+    exit_codes_help({ExitCode::success, ExitCode::internal, ExitCode::usage, ExitCode::verification,
+                     ExitCode::out_of_memory, ExitCode::io});
 
 }  // namespace bvhlab::cli

@@ -4,6 +4,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <memory>
 #include <string>
 #include <string_view>
 
@@ -31,6 +32,9 @@ struct Config {
 /* The configuration string rtcNewDevice takes for `config`. */
 std::string device_config_string(const Config& config);
 
+/* The errors Embree reported on one device (embree_device.cpp). */
+struct DeviceErrors;
+
 /* A reference to an RTCDevice: copies share one device (rtcRetainDevice), the last releases it
    (rtcReleaseDevice). Null only once moved from. */
 class Device {
@@ -45,13 +49,16 @@ class Device {
   RTCDevice get() const { return device_; }
   const Config& config() const { return config_; }
 
-  /* Throws std::runtime_error("Embree <what>: <error code>: <message>") if rtcGetDeviceError
-     has an error since the last check. */
+  /* Throws std::runtime_error("Embree <what>: <error code>: <message>") for the first error
+     Embree reported on this device since the last check, on any thread: Embree keeps an error
+     code per thread (rtcGetDeviceError(3)), so a batch traced on several threads is checked
+     once, after it, on the thread that asked for it. */
   void check(std::string_view what) const;
 
  private:
   RTCDevice device_ = nullptr;
   Config config_;
+  std::shared_ptr<DeviceErrors> errors_; /* shared by the copies, as the device is */
 };
 
 }  // namespace bvhlab::embree

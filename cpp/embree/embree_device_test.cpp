@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #include "embree/embree_stats.h"
 
@@ -36,6 +37,24 @@ TEST(EmbreeDevice, ErrorsBecomeExceptions) {
     EXPECT_EQ(what, "Embree rtcNewGeometry: RTC_ERROR_UNKNOWN: invalid geometry type");
   }
   device.check("after");  // reading the error cleared it
+}
+
+// Embree keeps each thread's error apart, so a batch traced on worker threads must still be
+// checked from the thread that asked for it: the first error since the last check, from any
+// thread, by any copy of the device.
+TEST(EmbreeDevice, ErrorsOfOtherThreadsReachTheCheck) {
+  const Device device;
+  const Device copy = device;
+  std::jthread([&] { rtcNewGeometry(device.get(), RTCGeometryType(999)); }).join();
+  // A second error, on another thread: the first is the one reported.
+  std::jthread([&] { rtcGetDeviceProperty(device.get(), RTCDeviceProperty(12345)); }).join();
+  try {
+    copy.check("rtcNewGeometry");
+    ADD_FAILURE() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "Embree rtcNewGeometry: RTC_ERROR_UNKNOWN: invalid geometry type");
+  }
+  device.check("after");
 }
 
 TEST(EmbreeDevice, CopiesShareTheDevice) {

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "bvhlab/trace/batch.h"
+#include "bvhlab/trace/primary.h"
 #include "embree/stdout_capture.h"
 
 namespace bvhlab::embree {
@@ -34,13 +35,20 @@ struct GeometryRelease {
   void operator()(RTCGeometry geometry) const { rtcReleaseGeometry(geometry); }
 };
 
-/* Primary rays of one image are coherent: the hint lets Embree choose its packet-friendly paths
-   (RTC_INTERSECT_CONTEXT_FLAG_COHERENT); it never changes a hit. */
-RTCIntersectContext context(bool coherent) {
+/* The ray-query hint: by default (RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT) Embree's traversal is
+   optimized for incoherent rays, with RTC_INTERSECT_CONTEXT_FLAG_COHERENT for coherent ones such
+   as primary camera rays (Embree 3.13, rtcInitIntersectContext(3)). It changes no hit. */
+RTCIntersectContext context(Coherence coherence) {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
-  if (coherent) ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  ctx.flags = coherence == Coherence::coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT
+                                               : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
   return ctx;
+}
+
+const char* call_name(Query query, bool packets) {
+  if (query == Query::closest) return packets ? "rtcIntersect16" : "rtcIntersect1";
+  return packets ? "rtcOccluded16" : "rtcOccluded1";
 }
 
 RTCRayHit ray_hit(const Ray& ray) {
@@ -149,16 +157,47 @@ EmbreeSpheres& EmbreeSpheres::operator=(EmbreeSpheres&& other) noexcept {
 }
 
 Hit EmbreeSpheres::trace(const Ray& ray) const {
-  RTCIntersectContext ctx = context(false);
+  RTCIntersectContext ctx = context(Coherence::incoherent);
   const Hit hit = intersect1(scene_.get(), ctx, ray);
   device_.check("rtcIntersect1");
   return hit;
 }
 
-void EmbreeSpheres::trace1(std::span<const Ray> rays, Query query, std::span<Hit> hits,
-                           int threads) const {
+void EmbreeSpheres::trace1(std::span<const Ray> rays, Query query, std::span<Hit> hits, int threads,
+                           Coherence coherence) const {
+  batch1(rays, query, hits, threads, coherence);
+  device_.check(call_name(query, false));
+}
+
+void EmbreeSpheres::trace16(std::span<const Ray> rays, Query query, std::span<Hit> hits,
+                            int threads, Coherence coherence) const {
+  batch16(rays, query, hits, threads, coherence);
+  device_.check(call_name(query, true));
+}
+
+std::vector<Hit> EmbreeSpheres::image1(const Camera& camera, int threads) const {
+  return image(camera, threads, &EmbreeSpheres::batch1, call_name(Query::closest, false));
+}
+
+std::vector<Hit> EmbreeSpheres::image16(const Camera& camera, int threads) const {
+  return image(camera, threads, &EmbreeSpheres::batch16, call_name(Query::closest, true));
+}
+
+std::vector<Hit> EmbreeSpheres::image(const Camera& camera, int threads, BatchFn batch,
+                                      const char* call) const {
+  std::vector<Hit> hits =
+      primary_hits(camera, threads,
+                   [&](std::span<const Ray> piece, std::span<Hit> out, std::span<TraversalStats>) {
+                     (this->*batch)(piece, Query::closest, out, 1, Coherence::coherent);
+                   });
+  device_.check(call);
+  return hits;
+}
+
+void EmbreeSpheres::batch1(std::span<const Ray> rays, Query query, std::span<Hit> hits, int threads,
+                           Coherence coherence) const {
   for_each_chunk(rays.size(), threads, [&](std::size_t first, std::size_t n) {
-    RTCIntersectContext ctx = context(true);
+    RTCIntersectContext ctx = context(coherence);
     for (std::size_t i = first; i < first + n; ++i) {
       if (!(rays[i].tmin <= rays[i].tmax)) {
         hits[i] = {};
@@ -168,14 +207,12 @@ void EmbreeSpheres::trace1(std::span<const Ray> rays, Query query, std::span<Hit
       }
     }
   });
-  device_.check(query == Query::closest ? "rtcIntersect1" : "rtcOccluded1");  // once a batch:
-  // the check takes a lock in Embree
 }
 
-void EmbreeSpheres::trace16(std::span<const Ray> rays, Query query, std::span<Hit> hits,
-                            int threads) const {
+void EmbreeSpheres::batch16(std::span<const Ray> rays, Query query, std::span<Hit> hits,
+                            int threads, Coherence coherence) const {
   for_each_chunk(rays.size(), threads, [&](std::size_t first, std::size_t n) {
-    RTCIntersectContext ctx = context(true);
+    RTCIntersectContext ctx = context(coherence);
     // rtcIntersect16 requires both the packet and its valid mask 64-byte aligned (RTCRayHit16
     // is RTC_ALIGN(64); the mask must be told).
     RTCRayHit16 rh;
@@ -197,7 +234,6 @@ void EmbreeSpheres::trace16(std::span<const Ray> rays, Query query, std::span<Hi
       }
     }
   });
-  device_.check(query == Query::closest ? "rtcIntersect16" : "rtcOccluded16");
 }
 
 }  // namespace bvhlab::embree

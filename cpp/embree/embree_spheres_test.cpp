@@ -143,31 +143,82 @@ std::vector<Ray> random_rays(std::span<const Sphere> spheres, uint64_t seed) {
   return rays;
 }
 
+std::vector<Sphere> uniform_spheres(uint32_t n) {
+  const Scene scene = make_uniform_scene(n);
+  return std::vector<Sphere>(scene.spheres.begin(), scene.spheres.end());
+}
+
+/* Whether Embree's `got` is double-precision brute force's sphere for `ray`, at its t; a
+   different sphere is excused (and counted in `ill`) where the ray grazes one or meets two at
+   equal t to within float precision (reference.h's ill_conditioned). */
+bool agrees(std::span<const Sphere> spheres, const Ray& ray, const Hit& got, int& ill) {
+  const RefHit ref = brute_force_double(spheres, ray);
+  if (got.prim == ref.prim && (got.prim == kNoHit || t_close(got.t, ref.t))) return true;
+  if (got.prim != ref.prim && ill_conditioned(spheres, ray, got.prim, ref.prim)) {
+    ++ill;
+    return true;
+  }
+  ADD_FAILURE() << "N=" << spheres.size() << ": Embree " << got.prim << " (t " << got.t
+                << "), double " << ref.prim << " (t " << ref.t << ") " << describe(ray);
+  return false;
+}
+
 // Agreement with double-precision brute force, except rays that graze a sphere or meet two at
-// equal t to within float precision (reference.h's ill_conditioned), which must be rare.
+// equal t to within float precision, which must be rare.
 TEST(EmbreeSpheres, RandomRaysAgreeWithBruteForce) {
   int ill = 0, total = 0;
   for (const uint32_t n : {1u, 100u, 1000u, 10000u}) {
-    const std::vector<Sphere> spheres = [&] {
-      const Scene scene = make_uniform_scene(n);
-      return std::vector<Sphere>(scene.spheres.begin(), scene.spheres.end());
-    }();
+    const std::vector<Sphere> spheres = uniform_spheres(n);
     const EmbreeSpheres embree(spheres);
     for (const Ray& ray : random_rays(spheres, n)) {
-      const Hit got = embree.trace(ray);
-      const RefHit ref = brute_force_double(spheres, ray);
       ++total;
-      if (got.prim == ref.prim && (got.prim == kNoHit || t_close(got.t, ref.t))) continue;
-      if (got.prim != ref.prim && ill_conditioned(spheres, ray, got.prim, ref.prim)) {
-        ++ill;
-        continue;
-      }
-      ADD_FAILURE() << "N=" << n << ": Embree " << got.prim << " (t " << got.t << "), double "
-                    << ref.prim << " (t " << ref.t << ") " << describe(ray);
+      agrees(spheres, ray, embree.trace(ray), ill);
     }
   }
   EXPECT_LE(ill, total / 1000) << "too many rays excused as ill-conditioned";
   if (ill > 0) std::printf("%d of %d rays ill-conditioned\n", ill, total);
+}
+
+// A batch of incoherent rays (random origins and directions, not the image's tiles) under either
+// ray-query hint, by single rays and by packets: the hint changes no answer of either query, to
+// the bit, and the nearest hits agree with double-precision brute force as above.
+TEST(EmbreeSpheres, IncoherentBatchesAgreeWithBruteForceUnderEitherHint) {
+  using Batch =
+      void (EmbreeSpheres::*)(std::span<const Ray>, Query, std::span<Hit>, int, Coherence) const;
+  const std::pair<const char*, Batch> kernels[] = {{"rtcIntersect1", &EmbreeSpheres::trace1},
+                                                   {"rtcIntersect16", &EmbreeSpheres::trace16}};
+  int ill = 0, total = 0;
+  for (const uint32_t n : {10u, 1000u, 10000u}) {
+    const std::vector<Sphere> spheres = uniform_spheres(n);
+    const EmbreeSpheres embree(spheres);
+    const std::vector<Ray> rays = random_rays(spheres, n + 7);
+    for (const auto& [name, batch] : kernels) {
+      for (const Query q : kQueries) {
+        std::vector<Hit> incoherent(rays.size()), coherent(rays.size());
+        (embree.*batch)(rays, q, incoherent, 1, Coherence::incoherent);
+        (embree.*batch)(rays, q, coherent, 1, Coherence::coherent);
+        for (std::size_t i = 0; i < rays.size(); ++i)
+          ASSERT_TRUE(coherent[i].prim == incoherent[i].prim && coherent[i].t == incoherent[i].t)
+              << name << " " << kQueryNames[int(q)] << " N=" << n << " ray " << i << ": coherent "
+              << coherent[i].prim << " (t " << coherent[i].t << "), incoherent "
+              << incoherent[i].prim << " (t " << incoherent[i].t << ")";
+        if (q != Query::closest) continue;
+        int failures = 0;
+        for (std::size_t i = 0; i < rays.size() && failures < 5; ++i) {
+          ++total;
+          if (!agrees(spheres, rays[i], incoherent[i], ill)) ++failures;
+        }
+      }
+    }
+  }
+  EXPECT_LE(ill, total / 1000) << "too many rays excused as ill-conditioned";
+}
+
+// The image is Embree's own batch (coherent, checked once); every other line is handed it a
+// piece at a time. (traversals_test's FrameIsEveryPixelsRay checks the image pixel by pixel.)
+TEST(EmbreeSpheres, OnlyEmbreesLinesTraceTheImageTheirOwnWay) {
+  for (const Traversal& t : traversals())
+    EXPECT_EQ(t.trace_image != nullptr, t.tree == TreeKind::embree) << t.name;
 }
 
 TEST(EmbreeSpheres, EmptySceneMisses) {

@@ -133,6 +133,7 @@ std::string traversal_registry_json() {
     out += std::string(out.empty() ? "" : ", ") + "{\"name\": " + JsonObject::quoted(t.name) +
            ", \"tree\": " + JsonObject::quoted(tree_kind_name(t.tree)) +
            ", \"alias\": " + JsonObject::quoted(t.alias) +
+           ", \"rays_per_packet\": " + std::to_string(t.rays_per_packet) +
            ", \"takes_slab\": " + boolean(t.takes_slab) +
            ", \"any_exits_early\": " + boolean(t.any_exits_early) +
            ", \"supported\": " + boolean(t.supported()) + "}";

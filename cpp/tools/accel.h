@@ -43,8 +43,8 @@ class Accel {
 };
 
 /* The traversal registry as a JSON array for --list: each traversal once, in registry order,
-   with its tree kind, alias, whether it takes a box test and exits any-hit early, and whether
-   this CPU runs it. */
+   with its tree kind, alias, rays it traces as one packet, whether it takes a box test and exits
+   any-hit early, and whether this CPU runs it. */
 std::string traversal_registry_json();
 
 /* Builds what the request names, timing everything from the scene's definition to a structure

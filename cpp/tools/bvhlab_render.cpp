@@ -2,6 +2,8 @@
 // seeded scenes, traces one image and prints what it cost as one JSON object. A failure is one
 // line on stderr and an exit status by its kind (cli/exit_code.h); no file is left half-written.
 
+#include <signal.h>
+
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -9,9 +11,12 @@
 #include <stdexcept>
 
 #include "accel.h"
+#include "bvhlab/io/atomic_file.h"
+#include "bvhlab/io/file_sink.h"
 #include "bvhlab/io/image.h"
 #include "bvhlab/io/json.h"
 #include "bvhlab/io/memory.h"
+#include "bvhlab/trace/frame_diff.h"
 #include "bvhlab/trace/trace.h"
 #include "cli/build_info.h"
 #include "render_request.h"
@@ -25,8 +30,27 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-void write_or_throw(const std::string& error) {
-  if (!error.empty()) throw cli::Failure(cli::ExitCode::io, error);
+/* `text` on stdout in full, or a Failure naming what was lost. */
+void print(const std::string& what, const std::string& text) {
+  if (const std::string error = write_stdout(text); !error.empty())
+    throw cli::Failure(cli::ExitCode::io, "cannot write " + what + " to stdout: " + error);
+}
+
+/* Writes every output's temporary; OutputFiles removes them all if one fails. */
+void write_outputs(OutputFiles& files, const cli::RenderRequest& r, const cli::Accel& accel,
+                   const Frame& frame, const FrameCost& cost) {
+  const std::span<const Sphere> leaf_spheres = accel.leaf_spheres();
+  for (std::size_t i = 0; i < files.outputs().size(); ++i) {
+    const OutputRequest& o = files.outputs()[i];
+    files.write(i, [&](FileSink& sink) {
+      if (o.label == "--out") write_render(sink, o.path, frame, leaf_spheres, r.camera);
+      if (o.label == "--hierarchy")
+        write_hierarchy(sink, o.path, frame, leaf_spheres, r.camera, accel.complete_tree()->nodes,
+                        r.levels);
+      if (o.label == "--heatmap")
+        write_heatmap(sink, o.path, cost.box_tests, r.camera.width, r.camera.height);
+    });
+  }
 }
 
 int run(int argc, char** argv) {
@@ -35,20 +59,27 @@ int run(int argc, char** argv) {
   const cli::Options& opt = *options;
   switch (options->parse(argc, argv)) {
     case cli::Options::Request::help:
-      std::cout << opt.help();
+      print("the help", opt.help());
       return 0;
     case cli::Options::Request::version:
-      std::cout << "bvhlab-render " << cli::build_version() << "\ncommit " << cli::build_commit()
-                << "\n";
+      print("the version", "bvhlab-render " + std::string(cli::build_version()) + "\ncommit " +
+                               std::string(cli::build_commit()) + "\n");
       return 0;
     case cli::Options::Request::run:
       break;
   }
   if (opt.given("list")) {
-    std::cout << cli::list_json() << "\n";
+    print("the list", cli::list_json() + "\n");
     return 0;
   }
   const cli::RenderRequest r = cli::render_request(opt);
+  OutputFiles files = [&] {
+    try {
+      return OutputFiles(cli::render_outputs(r));
+    } catch (const OutputError& e) {  // checked by render_request already, unless it changed
+      throw cli::Failure(e.usage ? cli::ExitCode::usage : cli::ExitCode::io, e.what());
+    }
+  }();
 
   const std::unique_ptr<cli::Accel> accel = cli::build_accel(r);
   const auto trace_start = Clock::now();
@@ -59,17 +90,16 @@ int run(int argc, char** argv) {
   if (r.counts) {
     Frame counted;
     accel->trace_counted(r.camera, r.threads, counted, cost);
-    if (checksum(counted.hits) != checksum(frame.hits))
+    // The counting instantiation of the same traversal: the same image bit for bit.
+    if (const FrameDiff diff = diff_frames(frame, counted); !diff.same())
       throw cli::Failure(cli::ExitCode::verification,
-                         "the counted trace disagrees with the timed one");
+                         "the counted trace disagrees with the timed one: " + diff.summary());
   }
-  const std::span<const Sphere> leaf_spheres = accel->leaf_spheres();
-  if (!r.out.empty()) write_or_throw(write_render(r.out, frame, leaf_spheres, r.camera));
-  if (!r.hierarchy.empty())
-    write_or_throw(write_hierarchy(r.hierarchy, frame, leaf_spheres, r.camera,
-                                   accel->complete_tree()->nodes, r.levels));
-  if (!r.heatmap.empty())
-    write_or_throw(write_heatmap(r.heatmap, cost.box_tests, r.camera.width, r.camera.height));
+  try {
+    write_outputs(files, r, *accel, frame, cost);
+  } catch (const OutputError& e) {
+    throw cli::Failure(cli::ExitCode::io, e.what());
+  }
 
   const double rays = double(frame.hits.size());
   const double none = std::numeric_limits<double>::quiet_NaN();  // written as null
@@ -92,14 +122,21 @@ int run(int argc, char** argv) {
   json.add("peak_bytes_per_sphere",
            double(peak - std::min(peak, baseline_rss)) / double(r.spheres));
   json.add("commit", cli::build_commit());
-  std::cout << json.str() << "\n" << std::flush;
-  if (!std::cout) throw cli::Failure(cli::ExitCode::io, "cannot write the report to stdout");
+  // The report before the renames: a report that cannot be written replaces no file.
+  print("the report", json.str() + "\n");
+  try {
+    files.commit();
+  } catch (const OutputError& e) {
+    throw cli::Failure(cli::ExitCode::io, e.what());
+  }
   return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  bvhlab::reserve_standard_streams();
+  signal(SIGPIPE, SIG_IGN);  // a closed pipe is EPIPE, an I/O failure with its message
   try {
     return run(argc, argv);
   } catch (const bvhlab::cli::Failure& e) {

@@ -98,6 +98,10 @@ def test_list_names_everything_a_script_can_sweep() -> None:
     assert sorted(listed["embree_traversals"]) in ([], ["rtcIntersect1", "rtcIntersect16"])
     trees = {t["name"]: t["tree"] for t in listed["traversal_registry"]}
     assert trees["recursive"] == "homework" and trees["binary"] == "bvh" and trees["wide8_scalar"] == "wide_bvh"
+    rays = {t["name"]: t["rays_per_packet"] for t in listed["traversal_registry"]}
+    assert rays["packet16_scalar"] == 16 and rays["binary"] == 1 and rays["wide8_scalar"] == 1
+    packets = [t["name"] for t in listed["traversal_registry"] if t["rays_per_packet"] > 1]
+    assert listed["registries"]["bvhlab_packet_traversals"].split(",") == packets
 
 
 @pytest.mark.parametrize("args, words", [

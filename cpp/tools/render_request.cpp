@@ -1,17 +1,18 @@
 #include "render_request.h"
 
-#include <unistd.h>
-
 #include <charconv>
 #include <filesystem>
 #include <sstream>
 
 #include "accel.h"
+#include "bvhlab/io/file_sink.h"
+#include "bvhlab/io/image.h"
 #include "bvhlab/io/json.h"
 #include "bvhlab/io/memory.h"
 #include "bvhlab/io/tuned.h"
 #include "bvhlab/trace/registries.h"
 #include "bvhlab/trace/traversals.h"
+#include "render_help.h"
 
 namespace bvhlab::cli {
 
@@ -69,14 +70,30 @@ void require_known(const std::string& option, const std::string& name,
   throw UsageError("unknown --" + option + " '" + name + "' (one of " + join(known) + ")");
 }
 
-/* Fails now, before any work, if `path`'s directory cannot take a new file. */
-void check_writable(const std::string& option, const std::string& path) {
-  if (path.empty()) return;
-  std::filesystem::path dir = std::filesystem::path(path).parent_path();
-  if (dir.empty()) dir = ".";
-  if (!std::filesystem::is_directory(dir) || access(dir.c_str(), W_OK) != 0)
-    throw Failure(ExitCode::io, "--" + option + " " + path + ": directory " + dir.string() +
-                                    " does not exist or is not writable");
+/* Fails now, before any work, on an output that could not be written: an extension that is no
+   image format, a directory that cannot take the file, two outputs naming one file; and on a
+   report that could not be (stdout closed). */
+void check_outputs(const RenderRequest& r) {
+  const std::vector<OutputRequest> outputs = render_outputs(r);
+  for (const OutputRequest& o : outputs)
+    if (const std::string problem = image_extension_problem(o.path); !problem.empty())
+      throw UsageError(o.label + " " + o.path.string() + ": " + problem);
+  try {
+    bvhlab::check_outputs(outputs);
+  } catch (const OutputError& e) {
+    if (e.usage) throw UsageError(e.what());
+    throw Failure(ExitCode::io, e.what());
+  }
+  if (stdout_was_closed()) throw Failure(ExitCode::io, "cannot write the report: stdout is closed");
+}
+
+/* The tuned cutoff, if the tuned file is there; a file that is there but wrong is refused. */
+std::optional<TunedCutoff> checked_tuned_cutoff() {
+  try {
+    return tuned_cutoff();
+  } catch (const TunedFileError& e) {
+    throw Failure(e.unreadable ? ExitCode::io : ExitCode::usage, e.what());
+  }
 }
 
 /* "1,3,5" as depths from 0 to 63. */
@@ -139,32 +156,6 @@ uint64_t bytes_per_sphere(const RenderRequest& r) {
   return kCompleteTreeBytesPerSphere;
 }
 
-/* The JSON report's fields, one line each, for --help. */
-constexpr const char* kJsonFieldsHelp =
-    "Output: one JSON object on stdout, with these fields:\n"
-    "  scene, spheres, seed   the scene family, its sphere count N and its seed\n"
-    "  width, height          the image in pixels, one primary ray a pixel\n"
-    "  builder                the tree's builder, or embree\n"
-    "  cutoff                 the insertion-sort breakpoint\n"
-    "  cutoff_from            where it came from: option, tuned or default\n"
-    "  leaf_size              most spheres a leaf holds (explicit BVHs only)\n"
-    "  traversal              the traversal that traced the image\n"
-    "  slab                   the box test it used (embree for Embree)\n"
-    "  threads                threads for the build and the trace\n"
-    "  build_seconds          from the scene's definition to a tree ready to trace\n"
-    "  trace_seconds          tracing the image (the timed, not the counting, trace)\n"
-    "  checksum               sum over the pixels of the hit sphere's index + 1\n"
-    "  hit_pixels             pixels whose ray hits a sphere\n"
-    "  nodes                  the tree's nodes (null for Embree)\n"
-    "  depth                  the tree's depth, root 0 (null where not known)\n"
-    "  box_tests_per_ray      box tests a ray, counted (null if not counted)\n"
-    "  sphere_tests_per_ray   sphere tests a ray, counted (likewise)\n"
-    "  bytes                  the tree's size in bytes (null for Embree)\n"
-    "  peak_rss_bytes         the process's peak resident memory\n"
-    "  baseline_rss_bytes     its resident memory at the start, before any work\n"
-    "  peak_bytes_per_sphere  (peak_rss_bytes - baseline_rss_bytes) / spheres\n"
-    "  commit                 the git commit this program was built from\n";
-
 }  // namespace
 
 std::unique_ptr<Options> render_options() {
@@ -189,10 +180,11 @@ std::unique_ptr<Options> render_options() {
   o->flag("embree", kWithEmbree
                         ? "trace the same scene with Intel Embree instead (one build thread)"
                         : "trace with Intel Embree (not available: built without Embree)");
-  const auto tuned = tuned_cutoff();
-  o->value("cutoff", std::to_string(tuned ? tuned->cutoff : kDefaultCutoff), "N",
+  // Named, not read: help and the version work whatever the tuned file holds.
+  o->value("cutoff", "", "N",
            "the homework builders' insertion-sort breakpoint, 1 to " + std::to_string(kMaxCutoff) +
-               (tuned ? " (tuned: " + tuned->source.string() + ")" : std::string()));
+               " (default: the \"cutoff\" of " + tuned_path().string() +
+               " where that file exists, else " + std::to_string(kDefaultCutoff) + ")");
   o->value("traversal", "", "NAME",
            "traversal: " + join(traversal_names()) + " for the homework's tree (default " +
                std::string(kDefaultTraversal) + "); " + join(bvh_traversal_names()) +
@@ -202,9 +194,10 @@ std::unique_ptr<Options> render_options() {
            "the homework's tree's box test: " + join(slab_names()));
   o->value("threads", "1", "N",
            "threads for the build and the trace (the same image for any count)");
-  o->value("out", "", "PATH", "shaded render to write (.png)");
-  o->value("heatmap", "", "PATH", "heatmap of box tests per pixel to write (.png)");
-  o->value("hierarchy", "", "PATH", "render with the boxes of tree levels drawn over it (.png)");
+  const std::string formats = " (" + image_extensions() + ")";
+  o->value("out", "", "PATH", "shaded render to write" + formats);
+  o->value("heatmap", "", "PATH", "heatmap of box tests per pixel to write" + formats);
+  o->value("hierarchy", "", "PATH", "render with the boxes of tree levels drawn over it" + formats);
   o->value("levels", "1,3,5", "LIST", "the tree depths --hierarchy draws, 0 the root");
   o->flag("no-counts", "skip the second, counting trace (box tests per ray, heatmap)");
   o->flag("list", "print the scenes, builders, traversals and box tests as JSON, and stop");
@@ -246,8 +239,12 @@ RenderRequest render_request(const Options& opt) {
   r.seed = opt.integer("seed", 0, UINT64_MAX);
   r.camera = Camera{int(opt.integer("width", 1, 16384)), int(opt.integer("height", 1, 16384))};
   r.threads = int(opt.integer("threads", 1, 256));
-  r.config = BuildConfig{opt.integer("cutoff", 1, kMaxCutoff), r.threads};
-  r.cutoff_from = opt.given("cutoff") ? "option" : tuned_cutoff() ? "tuned" : "default";
+  const std::optional<TunedCutoff> tuned = checked_tuned_cutoff();
+  r.config.threads = r.threads;
+  r.config.cutoff = opt.given("cutoff") ? opt.integer("cutoff", 1, kMaxCutoff)
+                    : tuned             ? tuned->cutoff
+                                        : kDefaultCutoff;
+  r.cutoff_from = opt.given("cutoff") ? "option" : tuned ? "tuned" : "default";
   r.counts = !opt.given("no-counts") && !r.embree;
   r.out = opt.text("out");
   r.heatmap = opt.text("heatmap");
@@ -257,9 +254,7 @@ RenderRequest render_request(const Options& opt) {
     throw UsageError("--heatmap needs a counting trace, which --no-counts and --embree lack");
   if (r.builder == nullptr && !r.hierarchy.empty())
     throw UsageError("--hierarchy draws the homework's tree, not " + r.builder_name + "'s");
-  check_writable("out", r.out);
-  check_writable("heatmap", r.heatmap);
-  check_writable("hierarchy", r.hierarchy);
+  check_outputs(r);
   const uint64_t needed = estimate_render_bytes(r.spheres, bytes_per_sphere(r), r.camera.width,
                                                 r.camera.height, r.counts);
   const auto available = available_memory_bytes();
@@ -269,6 +264,14 @@ RenderRequest render_request(const Options& opt) {
                       std::to_string(needed >> 20) + " MiB, but only " +
                       std::to_string(*available >> 20) + " MiB are available");
   return r;
+}
+
+std::vector<OutputRequest> render_outputs(const RenderRequest& r) {
+  std::vector<OutputRequest> outputs;
+  for (const auto& [label, path] : {std::pair{"--out", &r.out}, std::pair{"--heatmap", &r.heatmap},
+                                    std::pair{"--hierarchy", &r.hierarchy}})
+    if (!path->empty()) outputs.push_back({label, *path});
+  return outputs;
 }
 
 std::string list_json() {

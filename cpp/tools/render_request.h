@@ -10,8 +10,9 @@
 #include "bvhlab/geom/camera.h"
 #include "bvhlab/homework/build.h"
 #include "bvhlab/homework/traverse.h"
+#include "bvhlab/io/atomic_file.h"
 #include "bvhlab/scene/scene_family.h"
-#include "options.h"
+#include "cli/options.h"
 
 namespace bvhlab::cli {
 
@@ -35,15 +36,22 @@ struct RenderRequest {
   std::vector<int> levels;
 };
 
-/* The options bvhlab-render takes, with their defaults (the tuned cutoff, if any), and the help
-   text's account of the JSON it prints and of its exit statuses. */
+/* The options bvhlab-render takes, with their defaults, and the help text's account of the JSON
+   it prints and of its exit statuses. Reads no file: the tuned cutoff is only named. */
 std::unique_ptr<Options> render_options();
 
-/* The request the parsed options make. Throws UsageError naming the first problem (an unknown
-   name, a number out of range, an option that does not apply to the tree asked for), a Failure
-   with ExitCode::io for an output directory that cannot take the file, and one with
+/* The request the parsed options make, the cutoff from the tuned file (io/tuned.h) where no
+   --cutoff is given. Throws UsageError naming the first problem (an unknown name, a number out
+   of range, an option that does not apply to the tree asked for, an output path that is no
+   image or names the file another does, a tuned file that is wrong), a Failure
+   with ExitCode::io for an output that cannot be written (its directory, its target) or a
+   report that cannot (stdout closed) or an unreadable tuned file, and one with
    ExitCode::out_of_memory for a run that needs more memory than is available. */
 RenderRequest render_request(const Options& options);
+
+/* The files the request writes, each with the option that names it: --out, --heatmap,
+   --hierarchy, in that order, those given. */
+std::vector<OutputRequest> render_outputs(const RenderRequest& r);
 
 /* The scenes, builders, traversals and box tests there are, as one JSON object. */
 std::string list_json();

@@ -1,15 +1,18 @@
 #include "bvhlab/io/image.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
+#include <memory>
 #include <optional>
+#include <stdexcept>
 #include <vector>
-
-#include "bvhlab/io/atomic_file.h"
 
 namespace bvhlab {
 
@@ -37,10 +40,72 @@ Vec3 index_colour(uint32_t i) {
   }
 }
 
-std::string write_buffer(const std::filesystem::path& path, const OIIO::ImageBuf& image) {
-  return write_atomically(path, [&](const std::filesystem::path& tmp) {
-    return image.write(tmp.string(), OIIO::TypeDesc::UINT8);
-  });
+/* The extensions written, lower case, each with an encoder that writes through an IOProxy. */
+constexpr const char* kExtensions[] = {".png",  ".jpg", ".jpeg", ".tif",
+                                       ".tiff", ".exr", ".bmp",  ".ppm"};
+
+/* OIIO's writes go to the sink: every byte checked there, nothing opened by name. */
+class SinkProxy final : public OIIO::Filesystem::IOProxy {
+ public:
+  explicit SinkProxy(FileSink& sink) : IOProxy(sink.path().string(), Write), sink_(sink) {}
+  const char* proxytype() const override { return "bvhlab_sink"; }
+  bool seek(int64_t offset) override {
+    if (offset < 0) return false;
+    m_pos = offset;
+    return true;
+  }
+  size_t write(const void* buf, size_t size) override {
+    const size_t n = sink_.pwrite(buf, size, uint64_t(m_pos));
+    m_pos += int64_t(n);
+    return n;
+  }
+  size_t pwrite(const void* buf, size_t size, int64_t offset) override {
+    return offset < 0 ? 0 : sink_.pwrite(buf, size, uint64_t(offset));
+  }
+  size_t read(void* buf, size_t size) override {
+    const size_t n = m_pos < 0 ? 0 : sink_.pread(buf, size, uint64_t(m_pos));
+    m_pos += int64_t(n);
+    return n;
+  }
+  size_t pread(void* buf, size_t size, int64_t offset) override {
+    return offset < 0 ? 0 : sink_.pread(buf, size, uint64_t(offset));
+  }
+  size_t size() const override { return size_t(sink_.end()); }
+
+ private:
+  FileSink& sink_;
+};
+
+std::string lower_extension(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+/* OIIO's error text in one line. */
+std::string one_line(std::string text) {
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text.empty() ? "the image encoder failed" : text;
+}
+
+void encode(FileSink& sink, const std::filesystem::path& format_of, const OIIO::ImageBuf& image) {
+  if (const std::string problem = image_extension_problem(format_of); !problem.empty())
+    throw std::runtime_error(problem);
+  const std::unique_ptr<OIIO::ImageOutput> out =
+      OIIO::ImageOutput::create(lower_extension(format_of).substr(1));
+  if (!out) throw std::runtime_error(one_line(OIIO::geterror()));
+  SinkProxy proxy(sink);
+  if (!out->set_ioproxy(&proxy)) throw std::runtime_error(one_line(out->geterror()));
+  OIIO::ImageSpec spec = image.spec();
+  spec.set_format(OIIO::TypeDesc::UINT8);
+  // Every call checked, and its error taken: an encoder that fails says so only here.
+  if (!out->open(sink.path().string(), spec)) throw std::runtime_error(one_line(out->geterror()));
+  const bool wrote = image.write(out.get());
+  const std::string write_error = wrote ? "" : image.geterror() + " " + out->geterror();
+  const bool closed = out->close();
+  if (!wrote) throw std::runtime_error(one_line(write_error));
+  if (!closed) throw std::runtime_error(one_line(out->geterror()));
 }
 
 /* The shaded render as an RGB float image. */
@@ -111,14 +176,35 @@ void for_each_at_depth(std::span<const Node> nodes, uint32_t first, uint32_t n, 
 
 }  // namespace
 
-std::string write_render(const std::filesystem::path& path, const Frame& frame,
-                         std::span<const Sphere> leaf_spheres, const Camera& camera) {
-  return write_buffer(path, shade(frame, leaf_spheres, camera));
+std::string image_extensions() {
+  std::string out;
+  for (const char* ext : kExtensions) out += (out.empty() ? "" : ", ") + std::string(ext);
+  return out;
 }
 
-std::string write_hierarchy(const std::filesystem::path& path, const Frame& frame,
-                            std::span<const Sphere> leaf_spheres, const Camera& camera,
-                            std::span<const Node> nodes, std::span<const int> depths) {
+std::string image_extension_problem(const std::filesystem::path& path) {
+  const std::string ext = lower_extension(path);
+  const auto known = [&] {
+    for (const char* e : kExtensions)
+      if (ext == e) return true;
+    return false;
+  };
+  if (!known())
+    return "unknown image extension '" + path.extension().string() + "' (one of " +
+           image_extensions() + ")";
+  const std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(ext.substr(1));
+  if (!out || !out->supports("ioproxy")) return "this OpenImageIO cannot write " + ext + " images";
+  return {};
+}
+
+void write_render(FileSink& sink, const std::filesystem::path& format_of, const Frame& frame,
+                  std::span<const Sphere> leaf_spheres, const Camera& camera) {
+  encode(sink, format_of, shade(frame, leaf_spheres, camera));
+}
+
+void write_hierarchy(FileSink& sink, const std::filesystem::path& format_of, const Frame& frame,
+                     std::span<const Sphere> leaf_spheres, const Camera& camera,
+                     std::span<const Node> nodes, std::span<const int> depths) {
   OIIO::ImageBuf image = shade(frame, leaf_spheres, camera);
   OIIO::ImageBufAlgo::mul(image, image, 0.35f);
   constexpr float palette[4][3] = {
@@ -128,11 +214,11 @@ std::string write_hierarchy(const std::filesystem::path& path, const Frame& fram
     for_each_at_depth(nodes, 0, uint32_t(nodes.size()), depths[i],
                       [&](const Aabb& box) { draw_box(image, camera, box, rgb); });
   }
-  return write_buffer(path, image);
+  encode(sink, format_of, image);
 }
 
-std::string write_heatmap(const std::filesystem::path& path, std::span<const uint32_t> counts,
-                          int width, int height, uint32_t scale_max) {
+void write_heatmap(FileSink& sink, const std::filesystem::path& format_of,
+                   std::span<const uint32_t> counts, int width, int height, uint32_t scale_max) {
   if (scale_max == 0 && !counts.empty()) {
     std::vector<uint32_t> sorted(counts.begin(), counts.end());
     const auto at = sorted.begin() + std::ptrdiff_t(double(sorted.size() - 1) * 0.995);
@@ -146,7 +232,7 @@ std::string write_heatmap(const std::filesystem::path& path, std::span<const uin
       const float v = std::min(1.0f, float(counts[std::size_t(y) * width + x]) / float(scale_max));
       values.setpixel(x, y, &v);
     }
-  return write_buffer(path, OIIO::ImageBufAlgo::color_map(values, 0, "inferno"));
+  encode(sink, format_of, OIIO::ImageBufAlgo::color_map(values, 0, "inferno"));
 }
 
 }  // namespace bvhlab

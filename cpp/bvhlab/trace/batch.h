@@ -9,6 +9,7 @@
 #include <span>
 #include <string_view>
 #include <variant>
+#include <vector>
 
 #include "bvhlab/bvh/traverse.h"
 #include "bvhlab/bvh/wide/traverse.h"
@@ -18,6 +19,7 @@
 
 namespace bvhlab {
 
+struct Camera;
 namespace embree {
 class EmbreeSpheres;
 }
@@ -33,6 +35,9 @@ struct TreeView : std::variant<SceneView, BvhView, WideView, const embree::Embre
 struct Traversal {
   std::string_view name;
   TreeKind tree;
+  /* Rays it traces together, as one packet: 16 (a 4x4 tile of the image) for the packet
+     traversals, 1 for those that trace a ray at a time. */
+  int rays_per_packet;
   /* The box test: one of slab_names() where takes_slab (the homework tree's traversals, one line
      each), else the one the code has ("williams" for bvhlab's kernels, "embree" for Embree). */
   std::string_view slab;
@@ -46,9 +51,15 @@ struct Traversal {
   bool (*supported)(); /* whether this CPU can run it */
   TraceBatchFn trace;
   CountBatchFn trace_counted; /* nullptr where it counts nothing (Embree) */
+  /* Every pixel's nearest hit (trace.h's trace_frame), for a line that traces the image its own
+     way: Embree's, which hints its ray queries coherent and checks for errors once an image, not
+     once a piece. nullptr elsewhere: the image is handed to `trace` a piece at a time. */
+  std::vector<Hit> (*trace_image)(const TreeView& tree, const Camera& camera,
+                                  int threads) = nullptr;
 
   bool supports(Query q) const { return (queries >> int(q) & 1) != 0; }
   bool counts() const { return trace_counted != nullptr; }
+  bool traces_packets() const { return rays_per_packet > 1; }
 };
 
 inline constexpr uint8_t kClosestAndAny = 0b11;

@@ -31,6 +31,7 @@ std::vector<std::pair<std::string, std::string>> registry_names() {
   return {{"bvhlab_builders", joined(names_of(builders()))},
           {"bvhlab_bvh_builders", joined(names_of(bvh_builders()))},
           {"bvhlab_traversals", joined(all_traversal_names())},
+          {"bvhlab_packet_traversals", joined(all_packet_traversal_names())},
           {"bvhlab_slabs", joined(slab_names())},
           {"bvhlab_scene_families", joined(names_of(scene_families()))}};
 }

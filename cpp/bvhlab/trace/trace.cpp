@@ -10,6 +10,8 @@ namespace bvhlab {
 
 Frame trace_frame(const TreeView& tree, const Camera& camera, const Traversal& traversal,
                   int threads) {
+  if (traversal.trace_image != nullptr)
+    return {camera.width, camera.height, traversal.trace_image(tree, camera, threads)};
   return {
       camera.width, camera.height,
       primary_hits(camera, threads,

@@ -60,8 +60,9 @@ struct Binary {
 /* One line per box test of Slabs for the homework traversal Kind. */
 template <template <class> class Kind, class... S>
 void add_homework(std::vector<Traversal>& out, std::string_view name, std::tuple<S...>*) {
-  (out.push_back({name, TreeKind::homework, S::kName, true, "", kClosestAndAny, true, cpu_has_any,
-                  &EachRay<SceneView, Kind<S>>::trace, &EachRay<SceneView, Kind<S>>::counted}),
+  (out.push_back({name, TreeKind::homework, 1, S::kName, true, "", kClosestAndAny, true,
+                  cpu_has_any, &EachRay<SceneView, Kind<S>>::trace,
+                  &EachRay<SceneView, Kind<S>>::counted}),
    ...);
 }
 
@@ -72,35 +73,42 @@ void embree_trace1(const TreeView& t, std::span<const Ray> r, Query q, std::span
 void embree_trace16(const TreeView& t, std::span<const Ray> r, Query q, std::span<Hit> h, int n) {
   std::get<const embree::EmbreeSpheres*>(t)->trace16(r, q, h, n);
 }
+std::vector<Hit> embree_image1(const TreeView& t, const Camera& camera, int n) {
+  return std::get<const embree::EmbreeSpheres*>(t)->image1(camera, n);
+}
+std::vector<Hit> embree_image16(const TreeView& t, const Camera& camera, int n) {
+  return std::get<const embree::EmbreeSpheres*>(t)->image16(camera, n);
+}
 #endif
 
 /* The one table. A new traversal is one line here; a new box test one type in slab.h's Slabs. */
 std::vector<Traversal> make_table() {
   std::vector<Traversal> t;
   const auto slabs = static_cast<Slabs*>(nullptr);
-  // Each line in Traversal's order: name, tree kind, box test, takes_slab, alias, queries, any-hit
-  // exits early, CPU check, then the timed and the counted batch function.
+  // Each line in Traversal's order: name, tree kind, rays a packet, box test, takes_slab, alias,
+  // queries, any-hit exits early, CPU check, then the timed and the counted batch function (and
+  // Embree's image).
   add_homework<OrderedAxis>(t, "ordered_axis", slabs);
   add_homework<OrderedEntry>(t, "ordered_entry", slabs);
   add_homework<Stack>(t, "stack", slabs);
   add_homework<Recursive>(t, "recursive", slabs);
-  t.push_back({"packet16_avx512", TreeKind::bvh, "williams", false, "packet16", kClosestAndAny,
+  t.push_back({"packet16_avx512", TreeKind::bvh, 16, "williams", false, "packet16", kClosestAndAny,
                false, cpu_has_avx512, trace_packet16_avx512, count_packet16_avx512});
-  t.push_back({"packet16_scalar", TreeKind::bvh, "williams", false, "packet16", kClosestAndAny,
+  t.push_back({"packet16_scalar", TreeKind::bvh, 16, "williams", false, "packet16", kClosestAndAny,
                false, cpu_has_any, trace_packet16_scalar, count_packet16_scalar});
-  t.push_back({"binary", TreeKind::bvh, "williams", false, "", kClosestAndAny, true, cpu_has_any,
+  t.push_back({"binary", TreeKind::bvh, 1, "williams", false, "", kClosestAndAny, true, cpu_has_any,
                &EachRay<BvhView, Binary>::trace, &EachRay<BvhView, Binary>::counted});
-  t.push_back({"wide8_avx512", TreeKind::wide_bvh, "williams", false, "wide8", kClosestAndAny, true,
-               cpu_has_avx512, trace_wide8_avx512, count_wide8_avx512});
-  t.push_back({"wide8_avx2", TreeKind::wide_bvh, "williams", false, "wide8", kClosestAndAny, true,
-               cpu_has_avx2, trace_wide8_avx2, count_wide8_avx2});
-  t.push_back({"wide8_scalar", TreeKind::wide_bvh, "williams", false, "wide8", kClosestAndAny, true,
-               cpu_has_any, trace_wide8_scalar, count_wide8_scalar});
+  t.push_back({"wide8_avx512", TreeKind::wide_bvh, 1, "williams", false, "wide8", kClosestAndAny,
+               true, cpu_has_avx512, trace_wide8_avx512, count_wide8_avx512});
+  t.push_back({"wide8_avx2", TreeKind::wide_bvh, 1, "williams", false, "wide8", kClosestAndAny,
+               true, cpu_has_avx2, trace_wide8_avx2, count_wide8_avx2});
+  t.push_back({"wide8_scalar", TreeKind::wide_bvh, 1, "williams", false, "wide8", kClosestAndAny,
+               true, cpu_has_any, trace_wide8_scalar, count_wide8_scalar});
 #if BVHLAB_WITH_EMBREE
-  t.push_back({"rtcIntersect16", TreeKind::embree, "embree", false, "", kClosestAndAny, true,
-               cpu_has_any, embree_trace16, nullptr});
-  t.push_back({"rtcIntersect1", TreeKind::embree, "embree", false, "", kClosestAndAny, true,
-               cpu_has_any, embree_trace1, nullptr});
+  t.push_back({"rtcIntersect16", TreeKind::embree, 16, "embree", false, "", kClosestAndAny, true,
+               cpu_has_any, embree_trace16, nullptr, embree_image16});
+  t.push_back({"rtcIntersect1", TreeKind::embree, 1, "embree", false, "", kClosestAndAny, true,
+               cpu_has_any, embree_trace1, nullptr, embree_image1});
 #endif
   return t;
 }
@@ -127,6 +135,12 @@ std::span<const Traversal> run_of(In in) {
   std::size_t end = first;
   while (end < all.size() && in(all[end])) ++end;
   return all.subspan(first, end - first);
+}
+
+/* Those of `names` whose lines trace packets; a traversal's lines all trace alike. */
+std::vector<std::string_view> packets_among(std::vector<std::string_view> names) {
+  std::erase_if(names, [](std::string_view n) { return !find_traversal(n)->traces_packets(); });
+  return names;
 }
 
 }  // namespace
@@ -165,6 +179,14 @@ std::vector<std::string_view> traversal_names(TreeKind kind) {
   for (const Traversal& t : table())
     if (t.tree == kind && (names.empty() || names.back() != t.name)) names.push_back(t.name);
   return names;
+}
+
+std::vector<std::string_view> packet_traversal_names(TreeKind kind) {
+  return packets_among(traversal_names(kind));
+}
+
+std::vector<std::string_view> all_packet_traversal_names() {
+  return packets_among(all_traversal_names());
 }
 
 std::vector<std::string_view> traversal_aliases(TreeKind kind) {

@@ -27,6 +27,10 @@ const Traversal& fastest_traversal(TreeKind kind);
 /* Each traversal's name once, in registry order: of one tree kind, or of all. */
 std::vector<std::string_view> traversal_names(TreeKind kind = TreeKind::homework);
 std::vector<std::string_view> all_traversal_names();
+/* The names of the traversals that trace packets of rays (Traversal::traces_packets), each
+   once, in registry order: of one tree kind, or of all. */
+std::vector<std::string_view> packet_traversal_names(TreeKind kind);
+std::vector<std::string_view> all_packet_traversal_names();
 /* The aliases of one tree kind ("packet16", "wide8"), in registry order. */
 std::vector<std::string_view> traversal_aliases(TreeKind kind);
 /* The homework tree's box tests (geom/slab.h's Slabs), the first the homework's. */

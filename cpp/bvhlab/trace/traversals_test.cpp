@@ -109,6 +109,27 @@ TEST(TraversalRegistry, LookupByNameAliasAndBoxTest) {
   EXPECT_EQ(traversal_aliases(TreeKind::bvh), std::vector<std::string_view>{"packet16"});
 }
 
+TEST(TraversalRegistry, PacketLinesAreThoseThatTraceRaysTogether) {
+  for (const Traversal& t : traversals()) {
+    EXPECT_GE(t.rays_per_packet, 1) << t.name;
+    EXPECT_EQ(t.traces_packets(), t.rays_per_packet > 1) << t.name;
+    // A batch is cut into chunks of whole packets.
+    EXPECT_EQ(kBatchChunk % std::size_t(t.rays_per_packet), 0u) << t.name;
+    // The packet16 lines and Embree's rtcIntersect16 trace 16 rays together; no other line does.
+    const bool sixteen = t.alias == "packet16" || t.name == "rtcIntersect16";
+    EXPECT_EQ(t.rays_per_packet, sixteen ? 16 : 1) << t.name;
+  }
+  EXPECT_EQ(packet_traversal_names(TreeKind::bvh),
+            (std::vector<std::string_view>{"packet16_avx512", "packet16_scalar"}));
+  EXPECT_TRUE(packet_traversal_names(TreeKind::homework).empty());
+  EXPECT_TRUE(packet_traversal_names(TreeKind::wide_bvh).empty());
+  std::vector<std::string_view> every_kind;
+  for (const TreeKind k : {TreeKind::homework, TreeKind::bvh, TreeKind::wide_bvh, TreeKind::embree})
+    for (const std::string_view name : packet_traversal_names(k)) every_kind.push_back(name);
+  EXPECT_EQ(all_packet_traversal_names(), every_kind);
+  EXPECT_EQ(every_kind.size(), BVHLAB_WITH_EMBREE ? 3u : 2u);
+}
+
 /* Rays and both brute forces' answers over one scene, made once per size. */
 struct Fixture {
   test::EveryTree trees;

@@ -1,8 +1,7 @@
-#include "options.h"
+#include "cli/options.h"
 
 #include <charconv>
 #include <string_view>
-#include <vector>
 
 #include "cli/help_formatter.h"
 
@@ -23,7 +22,7 @@ Options::Options(const std::string& program, const std::string& description)
     : app_(description, program) {
   use_wrapped_help(app_);
   app_.set_help_flag();  // -h/--help is found before parsing, so that it wins: a plain flag
-  app_.allow_extras();   // reported as this tool words them
+  app_.allow_extras();   // reported as this class words them
   const std::string help = "print this help and stop";
   options_["help"] = app_.add_flag("-h,--help", help);
 }
@@ -48,38 +47,64 @@ void Options::footer(const std::string& text) {
   app_.footer(text);
 }
 
+Options::Request Options::requested(const std::vector<std::string>& words) {
+  for (const std::string& word : words)
+    if (word == "-h" || word == "--help") return Request::help;
+  for (const std::string& word : words)
+    if (word == "--version") return Request::version;
+  return Request::run;
+}
+
 Options::Request Options::parse(int argc, const char* const* argv) {
-  std::vector<std::string> args(argv + 1, argv + argc);
-  for (const std::string& arg : args)
-    if (arg == "-h" || arg == "--help") return Request::help;
-  for (const std::string& arg : args)
-    if (arg == "--version") return Request::version;
-  // CLI11 takes the word after an option as its value whatever it is; a value that is one of
-  // the options means the value was left out.
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string name = option_name(args[i]);
-    const bool joined = args[i].find('=') != std::string::npos;
+  const std::vector<std::string> words(argv + 1, argv + argc);
+  if (const Request request = requested(words); request != Request::run) return request;
+  check_values(words, false);
+  parse_words(words);
+  refuse_rest();
+  return Request::run;
+}
+
+void Options::parse_declared(const std::vector<std::string>& words) {
+  check_values(words, true);
+  parse_words(words);
+}
+
+void Options::check_values(const std::vector<std::string>& words, bool later) const {
+  const auto is_option = [&](const std::string& word) {
+    return later ? word.starts_with("--") : options_.contains(option_name(word));
+  };
+  // CLI11 takes the word after an option as its value whatever it is; a value that is an
+  // option means the value was left out.
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    const std::string name = option_name(words[i]);
+    const bool joined = words[i].find('=') != std::string::npos;
     if (!values_.contains(name)) {
       if (joined && options_.contains(name))
         throw UsageError("option '--" + name + "' takes no value");
       continue;
     }
-    if (joined ? args[i].ends_with("=")
-               : i + 1 == args.size() || options_.contains(option_name(args[i + 1])))
+    if (joined ? words[i].ends_with("=") : i + 1 == words.size() || is_option(words[i + 1]))
       throw UsageError("option '--" + name + "' needs a value");
   }
+}
+
+void Options::parse_words(const std::vector<std::string>& words) {
+  std::vector<const char*> argv{app_.get_name().c_str()};
+  for (const std::string& word : words) argv.push_back(word.c_str());
   try {
-    app_.parse(argc, argv);
+    app_.parse(int(argv.size()), argv.data());
   } catch (const CLI::ParseError& e) {
     throw UsageError(std::string(e.what()) + " (see --help)");
   }
+}
+
+void Options::refuse_rest() const {
   for (const std::string& extra : app_.remaining()) {
     if (extra.starts_with("-")) throw UsageError("unknown option '" + extra + "' (see --help)");
     throw UsageError("unexpected argument '" + extra + "'");
   }
   for (const auto& [name, opt] : options_)
     if (opt->count() > 1) throw UsageError("option '--" + name + "' given twice");
-  return Request::run;
 }
 
 bool Options::given(const std::string& name) const {

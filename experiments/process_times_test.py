@@ -1,0 +1,67 @@
+"""Whole-process times with a stand-in tool: a document the runner accepts, and a tool that
+fails or prints no JSON is one error naming it."""
+from __future__ import annotations
+
+import sys
+import textwrap
+from dataclasses import replace
+from pathlib import Path
+
+import pytest
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+import process_times  # noqa: E402
+from results_check import check_document  # noqa: E402
+from spec import Experiment, ExperimentError, load_experiment  # noqa: E402
+
+EXP = load_experiment(HERE / "process_times.json")
+TOOL = textwrap.dedent("""\
+    #!/usr/bin/python3
+    import json, sys
+    if "--list" in sys.argv:
+        print(LIST)
+    else:
+        print(RENDER)
+        if STATUS:
+            print("bvhlab-render: out of sorts", file=sys.stderr)
+        sys.exit(STATUS)
+    """)
+GOOD_LIST = '\'{"registries": {"bvhlab_builders": "homework"}}\''
+GOOD_RENDER = '\'{"scene": "uniform", "build_seconds": 0.001, "checksum": 7, "depth": null}\''
+
+
+def tool(tmp_path: Path, listed: str = GOOD_LIST, render: str = GOOD_RENDER, status: int = 0) -> Path:
+    path = tmp_path / "bvhlab-render"
+    path.write_text(TOOL.replace("LIST", listed).replace("RENDER", render)
+                    .replace("STATUS", str(status)))
+    path.chmod(0o755)
+    return path
+
+
+def small(exp: Experiment = EXP) -> Experiment:
+    quick = replace(exp.profiles["quick"], args={"spheres": [1, 10]})
+    return replace(exp, profiles=exp.profiles | {"quick": quick})
+
+
+def test_the_times_are_google_benchmark_json_the_runner_accepts(tmp_path: Path) -> None:
+    lines: list[str] = []
+    text = process_times.measure(small(), "quick", tool(tmp_path), lines.append)
+    check_document(text, small(), "quick", "process_times")
+    assert lines[0] == "timing 2 benchmarks x 3 repetitions"
+
+
+@pytest.mark.parametrize("changes, words", [
+    ({"listed": "'not json'"}, "--list printed no JSON object on stdout"),
+    ({"listed": "'[1]'"}, "--list printed no JSON object on stdout"),
+    ({"render": "'garbage'"}, "printed no JSON object on stdout"),  # the first N of a shuffle
+    ({"status": 3}, "failed with exit status 3: bvhlab-render: out of sorts"),
+])
+def test_a_tool_that_fails_or_prints_no_json_is_one_error(tmp_path: Path, changes: dict,
+                                                          words: str) -> None:
+    binary = tool(tmp_path, **changes)
+    with pytest.raises(ExperimentError) as error:
+        process_times.measure(small(), "quick", binary, lambda line: None)
+    assert words in str(error.value) and str(binary) in str(error.value)
+    assert "\n" not in str(error.value)
+    assert error.value.exit_status == changes.get("status", 2)

@@ -35,25 +35,32 @@ def _shown(value: object) -> str:
     return json.dumps(value) if not isinstance(value, float) else repr(value)
 
 
-def _check_numbers(entry: dict, name: str, where: str, means: dict[str, dict]) -> None:
-    aggregate = entry.get("aggregate_name") if entry["run_type"] == "aggregate" else None
+def number_problem(entry: dict, means: dict[str, dict] | None = None) -> str | None:
+    """What is wrong with one Google Benchmark entry's numbers ("'real_time' is nan, not a
+    finite positive number"), or None. means: each run's mean aggregate by run name, for the one
+    exception (the cv of a counter whose mean is 0)."""
+    aggregate = entry.get("aggregate_name") if entry.get("run_type") == "aggregate" else None
     for field in TIMES:
         value = entry.get(field)
         if field not in entry:
-            raise ExperimentError(f"{where}: {name}: '{field}' is missing")
+            return f"'{field}' is missing"
         floor_ok = aggregate in SPREADS and _number(value) and value == 0
         if not _number(value) or not _finite(value) or (value <= 0 and not floor_ok):
-            raise ExperimentError(f"{where}: {name}: '{field}' is {_shown(value)}, "
-                                  "not a finite positive number")
+            return f"'{field}' is {_shown(value)}, not a finite positive number"
     for field, value in entry.items():
         if field in TIMES or not _number(value):
             continue
         if aggregate == "cv" and isinstance(value, float) and math.isnan(value) and \
-                means.get(entry.get("run_name", ""), {}).get(field) == 0:
+                (means or {}).get(entry.get("run_name", ""), {}).get(field) == 0:
             continue  # 0/0: Google Benchmark's cv of a counter that is always 0
         if not _finite(value) or value < 0:
-            raise ExperimentError(f"{where}: {name}: '{field}' is {_shown(value)}, "
-                                  "not a finite number of at least 0")
+            return f"'{field}' is {_shown(value)}, not a finite number of at least 0"
+    return None
+
+
+def _check_numbers(entry: dict, name: str, where: str, means: dict[str, dict]) -> None:
+    if (problem := number_problem(entry, means)) is not None:
+        raise ExperimentError(f"{where}: {name}: {problem}")
 
 
 def google_benchmark_entries(data: object, where: str) -> list[dict]:

@@ -63,14 +63,14 @@ def _times(experiment: str, key: str, value: object, shown: str, every: bool = F
     def breaker(c: Case) -> tuple[int, list[str]]:
         f = results_file(c.results, experiment, machine)
         name = edit_runs(f, _set(key, value), every)
-        return 2, [str(f), f"benchmark {name} ", shown]
+        return 2, [str(f), f"benchmark {name}: ", shown]
     return breaker
 
 
 def _missing_time(c: Case) -> tuple[int, list[str]]:
     f = results_file(c.results, "partition_vs_sort")
     name = edit_runs(f, lambda run_: run_.pop("real_time"))
-    return 2, [str(f), name, "has no real_time"]
+    return 2, [str(f), name, "'real_time' is missing"]
 
 
 def _write(experiment: str, data: bytes, shown: str) -> Callable[[Case], tuple[int, list[str]]]:
@@ -145,23 +145,23 @@ def _bad_option(c: Case) -> tuple[int, list[str]]:
 
 
 BREAKERS = {
-    "nan": _times("homework_table", "real_time", float("nan"), "real_time nan"),
-    "inf": _times("homework_table", "cpu_time", float("inf"), "cpu_time inf"),
-    "minus_inf": _times("partition_vs_sort", "real_time", float("-inf"), "real_time -inf"),
-    "negative": _times("partition_vs_sort", "real_time", -2.5, "real_time -2.5"),
-    "zero": _times("homework_table", "cpu_time", 0, "cpu_time 0"),
-    "null": _times("homework_table", "real_time", None, "real_time null"),
-    "text": _times("homework_table", "real_time", "fast", "real_time 'fast'"),
+    "nan": _times("homework_table", "real_time", float("nan"), "'real_time' is nan"),
+    "inf": _times("homework_table", "cpu_time", float("inf"), "'cpu_time' is inf"),
+    "minus_inf": _times("partition_vs_sort", "real_time", float("-inf"), "'real_time' is -inf"),
+    "negative": _times("partition_vs_sort", "real_time", -2.5, "'real_time' is -2.5"),
+    "zero": _times("homework_table", "cpu_time", 0, "'cpu_time' is 0"),
+    "null": _times("homework_table", "real_time", None, "'real_time' is null"),
+    "text": _times("homework_table", "real_time", "fast", '\'real_time\' is "fast"'),
     "missing": _missing_time,
-    "all_nan": _times("homework_table", "real_time", float("nan"), "real_time nan", every=True),
+    "all_nan": _times("homework_table", "real_time", float("nan"), "'real_time' is nan", every=True),
     "all_nan_process": _times("process_times", "real_time", float("nan"), "nan", every=True),
     "other_machine_nan": _times("homework_table", "real_time", float("nan"), "nan",
                                 machine="lab"),
     "counter_nan": _times("power_of_two", "box_tests_per_ray", float("nan"),
-                          "counter box_tests_per_ray nan"),
-    "counter_inf": _times("power_of_two", "sah_cost", float("inf"), "counter sah_cost inf"),
+                          "'box_tests_per_ray' is nan"),
+    "counter_inf": _times("power_of_two", "sah_cost", float("inf"), "'sah_cost' is inf"),
     "counter_negative": _times("process_times", "user_seconds", -0.25,
-                               "counter user_seconds -0.25"),
+                               "'user_seconds' is -0.25"),
     "truncated": _write("homework_table", b"", "not valid JSON"),
     "empty": _write("power_of_two", b" ", "not valid JSON"),
     "binary": _write("partition_vs_sort", b"\xff\xfe\x00\x81", "not UTF-8"),

@@ -92,7 +92,7 @@ def rows_of(path: Path, benchmarks: list) -> list[dict]:
         name = str(b.get("run_name", b.get("name", "?")))
         if b.get("error_occurred"):
             raise LoadError(f"{path}: benchmark {name} failed: {b.get('error_message', '')}")
-        check_run(path, name, b, RUN_KEYS)
+        check_run(path, name, b)
         try:
             rows.append(_row(b, name))
         except (KeyError, ValueError, TypeError) as e:

@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 from analysis.conftest import TINY
-from analysis.load.benchmark_file import RUN_KEYS, load_file
+from analysis.load.benchmark_file import load_file
 from analysis.load.errors import LoadError
 from analysis.load.validate import check_run
 
@@ -27,37 +27,37 @@ def _run(**change: object) -> dict:
 
 def _message(run: dict) -> str:
     with pytest.raises(LoadError) as e:
-        check_run(PATH, NAME, run, RUN_KEYS)
+        check_run(PATH, NAME, run)
     message = str(e.value)
-    assert "\n" not in message and message.startswith(f"{PATH}: benchmark {NAME} ")
+    assert "\n" not in message and message.startswith(f"{PATH}: benchmark {NAME}: ")
     return message
 
 
 def test_a_good_run_passes_zero_counters_too():
-    check_run(PATH, NAME, _run(), RUN_KEYS)
-    check_run(PATH, NAME, _run(label="a label", extra=True), RUN_KEYS)
+    check_run(PATH, NAME, _run())
+    check_run(PATH, NAME, _run(label="a label", extra=True))
 
 
 @pytest.mark.parametrize("value, shown", [
     (math.nan, "nan"), (math.inf, "inf"), (-math.inf, "-inf"), (-1.0, "-1.0"), (0, "0"),
-    (0.0, "0.0"), (None, "null"), ("1.5", "'1.5'"), (True, "True")])
+    (0.0, "0.0"), (None, "null"), ("1.5", '"1.5"'), (True, "true")])
 @pytest.mark.parametrize("key", ["real_time", "cpu_time"])
 def test_a_time_must_be_finite_and_positive(key, value, shown):
     assert _message(_run(**{key: value})).endswith(
-        f"has {key} {shown}: times must be finite and positive")
+        f"'{key}' is {shown}, not a finite positive number")
 
 
 @pytest.mark.parametrize("key", ["real_time", "cpu_time"])
 def test_a_missing_time(key):
     run = _run()
     del run[key]
-    assert _message(run).endswith(f"has no {key}")
+    assert _message(run).endswith(f"'{key}' is missing")
 
 
 @pytest.mark.parametrize("value", [math.nan, math.inf, -math.inf, -0.5, -3])
 def test_a_counter_must_be_finite_and_not_negative(value):
     assert _message(_run(rays=value)).endswith(
-        f"has counter rays {value}: counters must be finite and not negative")
+        f"'rays' is {value}, not a finite number of at least 0")
 
 
 def _corrupt(tmp_path: Path, change) -> tuple[Path, str]:
@@ -71,7 +71,7 @@ def _corrupt(tmp_path: Path, change) -> tuple[Path, str]:
 
 def test_load_file_refuses_a_nan_time(tmp_path):
     path, name = _corrupt(tmp_path, lambda runs: runs[0].update(real_time=math.nan))
-    with pytest.raises(LoadError, match=f"^{path}: benchmark {name} has real_time nan"):
+    with pytest.raises(LoadError, match=f"^{path}: benchmark {name}: 'real_time' is nan"):
         load_file(path)
 
 
@@ -80,7 +80,7 @@ def test_load_file_refuses_a_file_of_nans(tmp_path):
         for run in runs:
             run["cpu_time"] = math.nan
     path, name = _corrupt(tmp_path, every)
-    with pytest.raises(LoadError, match=f"^{path}: benchmark {name} has cpu_time nan"):
+    with pytest.raises(LoadError, match=f"^{path}: benchmark {name}: 'cpu_time' is nan"):
         load_file(path)
 
 

@@ -2,13 +2,14 @@
 
 #include <benchmark/benchmark.h>
 
-#include <charconv>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 #include <string_view>
 
+#include "bvhlab/io/json.h"
 #include "cli/exit_code.h"
 #include "context.h"
 
@@ -113,12 +114,11 @@ std::vector<uint64_t> ExperimentArgs::integers(const std::string& name,
   }
   std::vector<uint64_t> out;
   for (const std::string& item : split(text)) {
-    uint64_t x = 0;
-    const auto [end, ec] = std::from_chars(item.data(), item.data() + item.size(), x);
-    if (item.empty() || ec != std::errc() || end != item.data() + item.size() || x < lo || x > hi)
+    const std::optional<uint64_t> x = cli::whole_number(item);
+    if (!x || *x < lo || *x > hi)
       usage_error("--" + name + ": '" + item + "' is not a whole number from " +
                   std::to_string(lo) + " to " + std::to_string(hi));
-    out.push_back(x);
+    out.push_back(*x);
   }
   if (out.empty()) usage_error("--" + name + " is empty");
   for (uint64_t x : out) used.push_back(std::to_string(x));
@@ -141,20 +141,7 @@ std::vector<std::string> ExperimentArgs::words(const std::string& name,
 }
 
 std::string ExperimentArgs::used_json() const {
-  const auto quoted = [](const std::string& text) {
-    std::string out = "\"";
-    for (const char c : text) {
-      if (c == '"' || c == '\\') out += '\\';
-      if (static_cast<unsigned char>(c) < 0x20) {
-        char escaped[8];
-        std::snprintf(escaped, sizeof escaped, "\\u%04x", static_cast<unsigned>(c));
-        out += escaped;
-      } else {
-        out += c;
-      }
-    }
-    return out + "\"";
-  };
+  const auto quoted = JsonObject::quoted;
   std::string out = "{";
   for (const auto& [name, values] : used_) {
     if (out.size() > 1) out += ',';

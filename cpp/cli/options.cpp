@@ -115,15 +115,20 @@ const std::string& Options::text(const std::string& name) const {
   return values_.at(name);
 }
 
+std::optional<uint64_t> whole_number(std::string_view text) {
+  uint64_t x = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), x);
+  if (text.empty() || ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  return x;
+}
+
 uint64_t Options::integer(const std::string& name, uint64_t lo, uint64_t hi) const {
   const std::string& v = text(name);
-  uint64_t x = 0;
-  const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
+  const std::optional<uint64_t> x = whole_number(v);
   const std::string range = " from " + std::to_string(lo) + " to " + std::to_string(hi);
-  if (v.empty() || ec != std::errc() || end != v.data() + v.size())
-    throw UsageError("--" + name + " must be a whole number" + range + ", got '" + v + "'");
-  if (x < lo || x > hi) throw UsageError("--" + name + " must be" + range + ", got " + v);
-  return x;
+  if (!x) throw UsageError("--" + name + " must be a whole number" + range + ", got '" + v + "'");
+  if (*x < lo || *x > hi) throw UsageError("--" + name + " must be" + range + ", got " + v);
+  return *x;
 }
 
 std::string Options::help() const {

@@ -10,12 +10,17 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "cli/exit_code.h"
 
 namespace bvhlab::cli {
+
+/* `text` as a whole number, nothing before or after it; nullopt if it is not one. */
+std::optional<uint64_t> whole_number(std::string_view text);
 
 class Options {
  public:

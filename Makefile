@@ -39,7 +39,7 @@ PY := $(call quote,$(PYTHON))
 RUN := $(PY) experiments/run.py --profile $(call quote,$(PROFILE)) --bin $(call quote,$(BIN)) \
 	--results $(call quote,$(RESULTS))
 
-.PHONY: help deps deps-analysis build build-sanitize test test-cpp test-sanitize test-python report analysis images tune-cutoff clean bench FORCE
+.PHONY: help deps deps-analysis build build-sanitize test test-cpp test-sanitize test-python report analysis images tune-cutoff replicate clean bench FORCE
 
 help: ## list the targets
 	@awk -F ':.*## ' '/^[a-z%-]+:.*## / {printf "  %-16s %s\n", $$1, $$2}' $(call quote_each,$(MAKEFILE_LIST))
@@ -114,9 +114,25 @@ report: bench images ## measure what is stale, render the images, regenerate the
 analysis: deps-analysis ## regenerate the report from the results present: measures, builds and renders nothing
 	$(ANALYSIS)
 
-tune-cutoff: build ## pick this machine's insertion-sort breakpoint -> results/MACHINE/tuned.json
+# A second, later measurement of every experiment, kept apart from the first, which stays as it
+# is: the report sets each claim's verdict in the replicate beside the first run's.
+REPLICATE := $(RESULTS)/replicate
+replicate: build ## measure every experiment again into results/MACHINE/replicate/ (the first run kept)
+	@$(PY) experiments/run.py --profile $(call quote,$(PROFILE)) --bin $(call quote,$(BIN)) \
+		--results $(call quote,$(REPLICATE)) $(call quote_each,$(EXPERIMENT_FILES))
+
+# The breakpoint is picked on one run (the sweep, measured if stale) and tested on another,
+# always measured anew in fresh processes, so that the pick's own luck does not adopt it: the
+# winner is written only if it beats the homework's 8 by the margin there. Only the full
+# profile's decision is kept, since the tools read results/MACHINE/tuned.json whatever PROFILE.
+CONFIRM := $(RESULTS)/confirm
+TUNED_OUT := $(if $(filter full,$(PROFILE)),--out $(call quote,results/$(MACHINE)/tuned.json))
+tune-cutoff: build ## breakpoint picked on a sweep, tested on a fresh run -> results/MACHINE/tuned.json (PROFILE=quick: prints the decision, writes no tuned file)
 	@$(RUN) --only-stale experiments/insertion_cutoff.json
-	$(PY) -m analysis.tune_cutoff $(call quote,$(RESULTS)/insertion_cutoff.json) --out $(call quote,$(RESULTS)/tuned.json)
+	@$(PY) experiments/run.py --profile $(call quote,$(PROFILE)) --bin $(call quote,$(BIN)) \
+		--results $(call quote,$(CONFIRM)) experiments/insertion_cutoff.json
+	$(PY) -m analysis.tune_cutoff $(call quote,$(RESULTS)/insertion_cutoff.json) \
+		--confirm $(call quote,$(CONFIRM)/insertion_cutoff.json) $(TUNED_OUT)
 
 clean: ## remove build outputs
 	rm -rf build

@@ -13,6 +13,7 @@ add_library(bvhlab STATIC
   bvhlab/bvh/build_sah_binned.cpp
   bvhlab/bvh/build_sah_sweep.cpp
   bvhlab/bvh/build_lbvh.cpp
+  bvhlab/bvh/build_homework_bvh.cpp
   bvhlab/bvh/quality.cpp
   bvhlab/bvh/wide/wide_bvh.cpp
   bvhlab/bvh/wide/traverse.cpp

@@ -28,7 +28,10 @@ file(WRITE ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/bvhlab_build.json
 
 # The flags the results record are the flags the compiler got.
 add_test(NAME recorded_compiler_flags
-  COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:${last_experiment}>
+  COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:${last_experiment}> -DTARGET=bvhlab_bench
           -DCOMPILE_COMMANDS=${PROJECT_BINARY_DIR}/compile_commands.json
           -DSOURCE=${PROJECT_SOURCE_DIR}/cpp/bench/context.cpp
           -P ${PROJECT_SOURCE_DIR}/cmake/check_recorded_flags.cmake)
+
+# The homework table as the homework's compiler flags built it (-O2): its own copy of the code.
+add_subdirectory(o2)

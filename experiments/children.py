@@ -117,23 +117,26 @@ def _drain(stream: object, sink: Callable[[object], None]) -> threading.Thread:
     return thread
 
 
-def _dies_with(parent: int) -> Callable[[], None] | None:
-    """In the child, before exec: SIGKILL when the runner dies, even of a SIGKILL of its own."""
-    if _prctl is None:
-        return None
-
+def _before_exec(parent: int, cpus: Sequence[int] | None) -> Callable[[], None]:
+    """In the child, before exec: SIGKILL when the runner dies, even of a SIGKILL of its own;
+    pinned to `cpus`, if given (inherited by what it starts)."""
     def arrange() -> None:
-        _prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
-        if os.getppid() != parent:  # died already, before it could be told
-            os._exit(128 + signal.SIGKILL)
+        if _prctl is not None:
+            _prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
+            if os.getppid() != parent:  # died already, before it could be told
+                os._exit(128 + signal.SIGKILL)
+        if cpus:
+            os.sched_setaffinity(0, cpus)
     return arrange
 
 
 def run(cmd: Sequence[str], on_line: Callable[[str], None] | None = None,
         on_tick: Callable[[], None] | None = None, capture_stdout: bool = False,
-        read_stderr: bool = True, stdin_devnull: bool = True) -> Finished:
+        read_stderr: bool = True, stdin_devnull: bool = True,
+        cpus: Sequence[int] | None = None) -> Finished:
     """Runs `cmd` (a list: no shell) in its own process group and waits for it and its group.
-    Its stderr goes line by line to `on_line` (if read_stderr), its results through OUTPUT.
+    Its stderr goes line by line to `on_line` (if read_stderr), its results through OUTPUT; it
+    runs on `cpus` if given.
     Raises ExperimentError if it cannot be started, Interrupted if a signal was caught."""
     raise_if_interrupted()
     read_fd, write_fd = os.pipe() if any(OUTPUT in a for a in cmd) else (-1, -1)
@@ -145,7 +148,7 @@ def run(cmd: Sequence[str], on_line: Callable[[str], None] | None = None,
             stdout=subprocess.PIPE if capture_stdout else None,
             stderr=subprocess.PIPE if read_stderr else None, text=True, errors="replace",
             pass_fds=(write_fd,) if write_fd >= 0 else (), process_group=0,
-            preexec_fn=_dies_with(os.getpid()))
+            preexec_fn=_before_exec(os.getpid(), cpus))
     except (OSError, subprocess.SubprocessError) as e:
         for fd in (read_fd, write_fd):
             if fd >= 0:

@@ -54,6 +54,17 @@ def test_a_binary_that_cannot_run_is_one_error(cmd: list[str], words: str) -> No
         children.run(cmd)
 
 
+AFFINITY = ["/usr/bin/python3", "-c", "import os; print(sorted(os.sched_getaffinity(0)))"]
+
+
+def test_a_child_runs_on_the_cpus_it_is_given_and_on_every_one_without() -> None:
+    every = sorted(os.sched_getaffinity(0))
+    done = children.run(["sh", "-c", 'exec "$@"', "sh", *AFFINITY], capture_stdout=True,
+                        cpus=every[-1:])
+    assert done.stdout == f"{every[-1:]}\n", "pinned, and what it starts inherits it"
+    assert children.run(AFFINITY, capture_stdout=True).stdout == f"{every}\n"
+
+
 def test_what_a_child_leaves_running_is_ended_with_it(tmp_path: Path) -> None:
     pid_file = tmp_path / "pid"
     done = children.run(["sh", "-c", f'sleep 1000 & echo $! > {pid_file}; echo started >&2'])

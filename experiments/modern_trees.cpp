@@ -3,7 +3,9 @@
 // 2012), each traversed as a binary tree (a ray or a 4x4 packet of rays at a time) and collapsed
 // into 8-wide nodes (AVX-512, AVX2, scalar): warm build and collapse times, trace time of the
 // image, and each tree's SAH cost, EPO (Aila et al. 2013), shape and tests per ray as counters.
-// Every variant's image is checked first.
+// The homework's own tree is also among the explicit BVHs (homework_bvh), traced by the same
+// traversals, so that a tree and a traversal are compared apart. Every variant's image is
+// checked first.
 
 #include <memory>
 
@@ -156,9 +158,13 @@ void register_all(ExperimentArgs& args) {
   for (const std::string& name : names) builders.push_back(&bvh_builder_named(name));
   for (const uint64_t n : sizes) {
     add_homework(n);
-    for (const BvhBuilderInfo* b : builders)
-      for (const uint64_t leaf : leaves)
+    for (const BvhBuilderInfo* b : builders) {
+      // A builder that fixes its leaves (homework_bvh: one sphere a leaf) is built once, and
+      // its results name its own leaf size.
+      const std::vector<uint64_t> own = {b->fixed_leaf_size};
+      for (const uint64_t leaf : b->fixed_leaf_size != 0 ? own : leaves)
         add_builder(n, *b, {uint32_t(leaf), uint32_t(bins[0])}, wides, packets);
+    }
   }
 }
 

@@ -123,13 +123,17 @@ def context(exp: Experiment, profile: str, binary: Path, repo: Path, listed: dic
     }
 
 
-def _one_run(binary: Path, n: int) -> dict:
+HOMEWORK_CUTOFF = 8  # the homework's insertion-sort breakpoint, never this machine's tuned one
+
+
+def _one_run(binary: Path, n: int, cpus: list[int] | None) -> dict:
     """One render as the homework's program did it: build, trace, write the image; no counting."""
     with tempfile.NamedTemporaryFile("r", suffix=".time") as timing, \
             tempfile.TemporaryDirectory() as images:
         done = children.run(["/usr/bin/time", "-f", TIME_FORMAT, "-o", timing.name, str(binary),
-                             "--spheres", str(n), "--no-counts", "--out", f"{images}/render.png"],
-                            capture_stdout=True)
+                             "--spheres", str(n), "--cutoff", str(HOMEWORK_CUTOFF), "--no-counts",
+                             "--out", f"{images}/render.png"],
+                            capture_stdout=True, cpus=cpus)
         if done.status != 0:
             raise _failure(f"{binary} --spheres {n}", done)
         timed = timing.read().split()[-4:]
@@ -164,7 +168,7 @@ def results(ctx: dict, runs: list[dict], sizes: list[int], repetitions: int) -> 
 
 
 def measure(exp: Experiment, profile: str, binary: Path,
-            report: Callable[[str], None] = print) -> str:
+            report: Callable[[str], None] = print, cpus: list[int] | None = None) -> str:
     """Runs every N `repetitions` times in a shuffled (seeded) order and returns the JSON.
     Progress goes to `report` in the benchmark binaries' words (experiments/progress.py), so the
     runner counts these runs as it counts repetitions."""
@@ -178,7 +182,7 @@ def measure(exp: Experiment, profile: str, binary: Path,
     runs = []
     report(f"timing {len(sizes)} benchmarks x {p.repetitions} repetitions")
     for k, (rep, n) in enumerate(order, 1):
-        run = _one_run(binary, n) | {"repetition": rep}
+        run = _one_run(binary, n, cpus) | {"repetition": rep}
         runs.append(run)
         finished = sum(1 for m in sizes if sum(r["n"] == m for r in runs) == p.repetitions)
         report(f"[{k}/{len(order)} repetitions, {finished}/{len(sizes)} benchmarks done]")

@@ -2,6 +2,7 @@
 fails or prints no JSON is one error naming it."""
 from __future__ import annotations
 
+import os
 import sys
 import textwrap
 from dataclasses import replace
@@ -48,7 +49,19 @@ def test_the_times_are_google_benchmark_json_the_runner_accepts(tmp_path: Path) 
     lines: list[str] = []
     text = process_times.measure(small(), "quick", tool(tmp_path), lines.append)
     check_document(text, small(), "quick", "process_times")
-    assert lines[0] == "timing 2 benchmarks x 3 repetitions"
+    assert lines[0] == f"timing 2 benchmarks x {EXP.profiles['quick'].repetitions} repetitions"
+
+
+def test_every_run_of_the_tool_is_pinned_to_the_cpus_given(tmp_path: Path) -> None:
+    binary = tool(tmp_path)
+    pinned = tmp_path / "pinned"
+    binary.write_text(binary.read_text().replace(
+        "else:\n", f"else:\n    open({str(pinned)!r}, 'a').write(repr(sorted(__import__('os')"
+        ".sched_getaffinity(0))) + '\\n')\n", 1))
+    last = sorted(os.sched_getaffinity(0))[-1:]
+    process_times.measure(small(), "quick", binary, lambda line: None, last)
+    runs = pinned.read_text().splitlines()
+    assert len(runs) == 2 * EXP.profiles["quick"].repetitions and set(runs) == {repr(last)}
 
 
 @pytest.mark.parametrize("changes, words", [

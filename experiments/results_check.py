@@ -1,6 +1,6 @@
 """What a results file must hold before the runner puts it in place of the previous one.
 
-Every results file is Google Benchmark JSON, with the fields its own tools (compare.py) read,
+Each process's output is Google Benchmark JSON, with the fields its own tools (compare.py) read,
 and every benchmark of the experiment with each of the declared repetitions and, from a
 benchmark binary, its mean, median, stddev and cv. Every number is checked: times finite and
 positive (a stddev or cv may be 0), counters finite and not negative. The one exception is
@@ -143,23 +143,82 @@ def check_document(text: bytes | str, exp: Experiment, profile: str, where: str)
         raise ExperimentError(f"{where}: no benchmark ran (is the filter '{exp.filter}' right?)")
     per_name = _repetitions(runs, exp.profiles[profile].repetitions, where)
     _aggregates(entries, per_name, AGGREGATES if exp.kind == "benchmark" else (), where)
-    if exp.kind == "process":
-        sizes = {int(n) for n in exp.profiles[profile].args["spheres"]}
-        named = {name: PROCESS_NAME.match(name) for name in per_name}
-        odd = sorted(name for name, match in named.items() if not match)
-        if odd:
-            raise ExperimentError(f"{where}: {odd[0]} is not named BM_Process/n:N")
-        measured = {int(match.group(1)) for match in named.values() if match}
-        if sizes - measured:
-            raise ExperimentError(f"{where}: no runs of n:{min(sizes - measured)}")
-        if measured - sizes:
-            raise ExperimentError(f"{where}: runs of n:{min(measured - sizes)}, which the profile does not list")
+    _process_sizes(set(per_name), exp, profile, where)
+
+
+def _process_sizes(names: set[str], exp: Experiment, profile: str, where: str) -> None:
+    """Whole-process times: one BM_Process/n:N benchmark for each N the profile lists."""
+    if exp.kind != "process":
+        return
+    sizes = {int(n) for n in exp.profiles[profile].args["spheres"]}
+    named = {name: PROCESS_NAME.match(name) for name in names}
+    odd = sorted(name for name, match in named.items() if not match)
+    if odd:
+        raise ExperimentError(f"{where}: {odd[0]} is not named BM_Process/n:N")
+    measured = {int(match.group(1)) for match in named.values() if match}
+    if sizes - measured:
+        raise ExperimentError(f"{where}: no runs of n:{min(sizes - measured)}")
+    if measured - sizes:
+        raise ExperimentError(f"{where}: runs of n:{min(measured - sizes)}, which the profile does not list")
 
 
 def check_results(path: Path, exp: Experiment, profile: str) -> None:
-    """Raises ExperimentError unless `path` is a complete results file of this experiment."""
+    """Raises ExperimentError unless `path` is a complete results file of this experiment (the
+    runner's merge of its processes)."""
     try:
         text = path.read_bytes()
     except OSError as e:
         raise ExperimentError(f"{path}: cannot read it: {e.strerror or e}") from None
-    check_document(text, exp, profile, str(path))
+    check_merged(text, exp, profile, str(path))
+
+
+def check_merged(text: bytes | str, exp: Experiment, profile: str, where: str) -> None:
+    """Raises ExperimentError, naming `where`, unless `text` is a complete merged results file of
+    this experiment and profile: schema 2, its processes listed, each kept one with every
+    benchmark's declared repetitions, the same benchmarks in each, and every number sound."""
+    try:
+        data = json.loads(text)
+    except (UnicodeDecodeError, json.JSONDecodeError, RecursionError) as e:
+        raise ExperimentError(f"{where}: not a complete JSON results file ({e})") from None
+    entries = google_benchmark_entries(data, where)
+    context = data["context"]
+    if context.get("bvhlab_schema") != "2":
+        raise ExperimentError(f"{where}: bvhlab_schema is {context.get('bvhlab_schema')!r}, not '2'")
+    if context.get("bvhlab_experiment") != exp.name:
+        raise ExperimentError(f"{where}: context names experiment {context.get('bvhlab_experiment')!r}")
+    try:
+        recorded_args(context, exp.profiles[profile].args)
+    except ExperimentError as e:
+        raise ExperimentError(f"{where}: {e}") from None
+    processes = data.get("bvhlab_processes")
+    if not isinstance(processes, list) or not all(
+            isinstance(p, dict) and type(p.get("index")) is int and
+            p.get("status") in ("kept", "replaced") for p in processes):
+        raise ExperimentError(f"{where}: 'bvhlab_processes' must list each process's index and status")
+    status = {p["index"]: p["status"] for p in processes}
+    if len(status) != len(processes):
+        raise ExperimentError(f"{where}: 'bvhlab_processes' lists a process twice")
+    kept = sorted(i for i, s in status.items() if s == "kept")
+    want = exp.profiles[profile].processes
+    if len(kept) != want:
+        raise ExperimentError(f"{where}: {len(kept)} kept processes, not {want}")
+    by_process: dict[int, list[dict]] = defaultdict(list)
+    for e in entries:
+        if e["run_type"] != "iteration":
+            raise ExperimentError(f"{where}: {e['name']}: a merged file holds repetitions only")
+        index = e.get("bvhlab_process")
+        if type(index) is not int or index not in status:  # true is no index, though it == 1
+            raise ExperimentError(f"{where}: {e['name']}: 'bvhlab_process' names no listed process")
+        by_process[index].append(e)
+    names = None
+    for index in kept:
+        runs = by_process.get(index, [])
+        if not runs:
+            raise ExperimentError(f"{where}: process {index} has no repetitions")
+        counted = _repetitions(runs, exp.profiles[profile].repetitions, f"{where}: process {index}")
+        if names is None:
+            names = set(counted)
+        elif set(counted) != names:
+            odd = sorted(set(counted) ^ names)[0]
+            raise ExperimentError(f"{where}: process {index} and process {kept[0]} differ in {odd}")
+    _process_sizes(names or set(), exp, profile, where)

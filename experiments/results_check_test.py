@@ -1,4 +1,5 @@
-"""The runner's acceptance of a results file: Google Benchmark JSON, the experiment's, complete."""
+"""The runner's acceptance of a results file: each process's output Google Benchmark JSON, the
+experiment's, complete; the stored file their merge, every kept process with every repetition."""
 from __future__ import annotations
 
 import json
@@ -10,12 +11,14 @@ import pytest
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
-from results_check import check_document, check_results  # noqa: E402
+from results_check import check_document, check_merged, check_results  # noqa: E402
 from spec import Experiment, ExperimentError, Profile, load_experiment  # noqa: E402
 
 PROCESS = load_experiment(HERE / "process_times.json")
 SIZES = PROCESS.profiles["quick"].args["spheres"]
 REPS = PROCESS.profiles["quick"].repetitions
+PROCESSES = PROCESS.profiles["quick"].processes
+RECORDED = json.dumps({"spheres": [str(n) for n in SIZES]})
 
 
 def entry(name: str, rep: int = 0, **changes: object) -> dict:
@@ -24,9 +27,22 @@ def entry(name: str, rep: int = 0, **changes: object) -> dict:
 
 
 def process_times(names: list[str], experiment: str = "process_times") -> dict:
-    recorded = json.dumps({"spheres": [str(n) for n in SIZES]})
-    return {"context": {"bvhlab_experiment": experiment, "bvhlab_args": recorded},
+    """One process's output, as process_times.measure writes it."""
+    return {"context": {"bvhlab_experiment": experiment, "bvhlab_args": RECORDED},
             "benchmarks": [entry(name, rep) for name in names for rep in range(REPS)]}
+
+
+def merged(names: list[str], experiment: str = "process_times", processes: int = PROCESSES,
+           replaced: tuple[int, ...] = ()) -> dict:
+    """The stored file the runner merges from `processes` runs of process_times (`replaced` of
+    them marked so), every one of which measured `names`."""
+    listed = [{"index": k, "status": "replaced" if k in replaced else "kept", "cpus": [1]}
+              for k in range(processes)]
+    return {"context": {"bvhlab_experiment": experiment, "bvhlab_args": RECORDED,
+                        "bvhlab_schema": "2"},
+            "bvhlab_processes": listed,
+            "benchmarks": [entry(name, rep, bvhlab_process=k) for k in range(processes)
+                           for name in names for rep in range(REPS)]}
 
 
 GOOD = [f"BM_Process/n:{n}" for n in SIZES]
@@ -39,7 +55,13 @@ def check(tmp_path: Path, doc: object) -> None:
 
 
 def test_process_times_in_google_benchmark_schema_are_accepted(tmp_path: Path) -> None:
-    check(tmp_path, process_times(GOOD))
+    check(tmp_path, merged(GOOD))
+    check(tmp_path, merged(GOOD, processes=PROCESSES + 1, replaced=(0,)))
+    check_document(json.dumps(process_times(GOOD)), PROCESS, "quick", "one process")
+
+
+def without(doc: dict, pick) -> dict:
+    return doc | {"benchmarks": [e for e in doc["benchmarks"] if not pick(e)]}
 
 
 @pytest.mark.parametrize("doc, words", [
@@ -50,17 +72,43 @@ def test_process_times_in_google_benchmark_schema_are_accepted(tmp_path: Path) -
     ({"context": {}, "benchmarks": [entry("BM_Process/n:1", real_time="fast")]},
      "'real_time' is \"fast\", not a finite positive number"),
     ({"context": {}, "benchmarks": [entry("BM_Process/n:1", run_type="other")]}, "'run_type' must be"),
-    (process_times(GOOD, experiment="threads"), "context names experiment 'threads'"),
-    (process_times(GOOD[1:]), f"no runs of n:{SIZES[0]}"),
-    ({**process_times(GOOD), "context": {"bvhlab_experiment": "process_times"}},
+    (merged(GOOD, experiment="threads"), "context names experiment 'threads'"),
+    (merged(GOOD[1:]), f"no runs of n:{SIZES[0]}"),
+    ({**merged(GOOD), "context": {"bvhlab_experiment": "process_times", "bvhlab_schema": "2"}},
      "context lacks bvhlab_args"),
-    ({**process_times(GOOD), "context": {"bvhlab_experiment": "process_times",
-                                         "bvhlab_args": '{"spheres": ["1"]}'}},
+    ({**merged(GOOD), "context": {"bvhlab_experiment": "process_times", "bvhlab_schema": "2",
+                                  "bvhlab_args": '{"spheres": ["1"]}'}},
      "measured with --spheres 1, but the experiment file asks for"),
-    (process_times([*GOOD, "BM_Process/n:7"]), "runs of n:7, which the profile does not list"),
-    (process_times([*GOOD[1:], f"BM_Process/spheres:{SIZES[0]}"]), "is not named BM_Process/n:N"),
-    ({**process_times(GOOD), "benchmarks": process_times(GOOD)["benchmarks"][1:]},
-     f"BM_Process/n:{SIZES[0]} has {REPS - 1} repetitions, not {REPS}"),
+    (merged([*GOOD, "BM_Process/n:7"]), "runs of n:7, which the profile does not list"),
+    (merged([*GOOD[1:], f"BM_Process/spheres:{SIZES[0]}"]), "is not named BM_Process/n:N"),
+    ({**merged(GOOD), "benchmarks": merged(GOOD)["benchmarks"][1:]},
+     f"process 0: BM_Process/n:{SIZES[0]} has {REPS - 1} repetitions, not {REPS}"),
+    # What only a merged file can get wrong:
+    (process_times(GOOD), "bvhlab_schema is None, not '2'"),
+    ({**merged(GOOD), "context": merged(GOOD)["context"] | {"bvhlab_schema": "1"}},
+     "bvhlab_schema is '1', not '2'"),
+    (merged(GOOD, processes=PROCESSES - 1), f"{PROCESSES - 1} kept processes, not {PROCESSES}"),
+    (merged(GOOD, processes=PROCESSES + 1, replaced=()), f"{PROCESSES + 1} kept processes"),
+    (without(merged(GOOD), lambda e: e["bvhlab_process"] == 1), "process 1 has no repetitions"),
+    (without(merged(GOOD), lambda e: e["bvhlab_process"] == 1 and e["name"] == GOOD[-1]),
+     f"process 1 and process 0 differ in {GOOD[-1]}"),
+    ({**merged(GOOD), "benchmarks": [*merged(GOOD)["benchmarks"],
+                                     entry(GOOD[0], 0, bvhlab_process=PROCESSES)]},
+     "'bvhlab_process' names no listed process"),
+    ({**merged(GOOD), "benchmarks": [*merged(GOOD)["benchmarks"][1:], entry(GOOD[0], 0)]},
+     f"{GOOD[0]}: 'bvhlab_process' names no listed process"),
+    ({**merged(GOOD), "benchmarks": [*merged(GOOD)["benchmarks"],
+                                     entry(GOOD[0], run_type="aggregate", aggregate_name="mean",
+                                           bvhlab_process=0)]},
+     "a merged file holds repetitions only"),
+    ({**merged(GOOD), "benchmarks": [*merged(GOOD)["benchmarks"][1:],
+                                     entry(GOOD[0], 0, bvhlab_process=True)]},
+     f"{GOOD[0]}: 'bvhlab_process' names no listed process"),
+    ({**merged(GOOD), "bvhlab_processes": [{"index": 0, "status": "lost"}]},
+     "'bvhlab_processes' must list each process's index and status"),
+    ({**merged(GOOD), "bvhlab_processes": [*merged(GOOD)["bvhlab_processes"],
+                                           {"index": 0, "status": "kept"}]},
+     "'bvhlab_processes' lists a process twice"),
 ])
 def test_a_file_the_runner_would_not_accept_is_named_with_its_problem(tmp_path: Path, doc: object,
                                                                       words: str) -> None:
@@ -74,8 +122,8 @@ from faults import fake_bench  # noqa: E402
 
 BENCH = Experiment(name="alpha", kind="benchmark", binary="bench_alpha", description="test",
                    output="alpha.json", filter=".",
-                   profiles={"quick": Profile(3, 0.01, fake_bench.ARGS),
-                             "full": Profile(9, 0.05, fake_bench.ARGS)})
+                   profiles={"quick": Profile(2, 3, 0.01, fake_bench.ARGS),
+                             "full": Profile(3, 3, 0.05, fake_bench.ARGS)})
 
 
 def test_a_complete_benchmark_file_is_accepted_with_the_cv_of_a_counter_that_is_always_0() -> None:
@@ -115,3 +163,47 @@ def test_process_times_have_no_aggregates() -> None:
     doc["benchmarks"].append(entry(GOOD[0], run_type="aggregate", aggregate_name="mean"))
     with pytest.raises(ExperimentError, match="unexpected aggregate 'mean'"):
         check_document(json.dumps(doc), PROCESS, "quick", "process_times")
+
+
+def bench_merged(processes: int = 2) -> dict:
+    """The stand-in's output merged as the runner merges it: its repetitions, no aggregates."""
+    doc = fake_bench.document("alpha", 3)
+    runs = [e for e in doc["benchmarks"] if e["run_type"] == "iteration"]
+    return {"context": doc["context"] | {"bvhlab_schema": "2"},
+            "bvhlab_processes": [{"index": k, "status": "kept"} for k in range(processes)],
+            "benchmarks": [e | {"bvhlab_process": k} for k in range(processes) for e in runs]}
+
+
+def _with_aggregates(doc: dict) -> dict:
+    aggregates = [e | {"bvhlab_process": 0} for e in fake_bench.document("alpha", 3)["benchmarks"]
+                  if e["run_type"] == "aggregate"]
+    return doc | {"benchmarks": doc["benchmarks"] + aggregates}
+
+
+@pytest.mark.parametrize("change, words", [
+    (lambda d: d | {"context": d["context"] | {"bvhlab_schema": "1"}}, "bvhlab_schema is '1', not '2'"),
+    (lambda d: d | {"bvhlab_processes": d["bvhlab_processes"][:1]}, "1 kept processes, not 2"),
+    (lambda d: d | {"benchmarks": [e for e in d["benchmarks"] if e["bvhlab_process"] == 0]},
+     "process 1 has no repetitions"),
+    (lambda d: d | {"benchmarks": [e for e in d["benchmarks"] if e["bvhlab_process"] == 0 or
+                                   e["name"] != fake_bench.NAMES[1]]},
+     f"process 1 and process 0 differ in {fake_bench.NAMES[1]}"),
+    (lambda d: d | {"benchmarks": d["benchmarks"] + [d["benchmarks"][0] | {"bvhlab_process": 5}]},
+     f"{fake_bench.NAMES[0]}: 'bvhlab_process' names no listed process"),
+    (_with_aggregates, f"{fake_bench.NAMES[0]}_mean: a merged file holds repetitions only"),
+    (lambda d: d | {"benchmarks": d["benchmarks"][1:]},
+     f"process 0: {fake_bench.NAMES[0]} has 2 repetitions, not 3"),
+])
+def test_a_merged_benchmark_file_is_refused_naming_its_problem(change, words: str) -> None:
+    check_merged(fake_bench.text(bench_merged()), BENCH, "quick", "alpha.json")
+    with pytest.raises(ExperimentError) as error:
+        check_merged(fake_bench.text(change(bench_merged())), BENCH, "quick", "alpha.json")
+    assert str(error.value).startswith("alpha.json: ") and words in str(error.value)
+
+
+def test_a_replaced_process_stays_in_a_merged_file_beside_the_kept_ones() -> None:
+    doc = bench_merged(3)
+    doc["bvhlab_processes"][1]["status"] = "replaced"
+    doc["benchmarks"] = [e for e in doc["benchmarks"]
+                         if e["bvhlab_process"] != 1 or e["repetition_index"] == 0]  # cut short
+    check_merged(fake_bench.text(doc), BENCH, "quick", "alpha.json")

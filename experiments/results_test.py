@@ -1,6 +1,6 @@
 """Results files: the quick profile's, as `make test` just wrote them (complete, with their
-context, names that parse into columns, and every repetition kept), and the committed ones,
-which the runner would accept and Google Benchmark's compare.py reads."""
+context, names that parse into columns, and every repetition of every kept process), and the
+committed ones, which the runner would accept and Google Benchmark's compare.py reads."""
 from __future__ import annotations
 
 import json
@@ -15,6 +15,7 @@ import pytest
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
+from host_rule import PROBE_COUNTERS  # noqa: E402
 from results_check import check_results  # noqa: E402
 from spec import load_experiment  # noqa: E402
 
@@ -40,9 +41,10 @@ def results_of(exp) -> dict:
 @quick_results
 @pytest.mark.parametrize("exp", [e for e in EXPERIMENTS if e.kind == "benchmark"], ids=lambda e: e.name)
 def test_benchmark_results_follow_the_schema(exp) -> None:
+    check_results(Path(RESULTS) / exp.output, exp, "quick")
     data = results_of(exp)
     context = data["context"]
-    assert CONTEXT_KEYS <= context.keys()
+    assert CONTEXT_KEYS <= context.keys() and context["bvhlab_schema"] == "2"
     assert context["bvhlab_experiment"] == exp.name and context["bvhlab_profile"] == "quick"
     assert context["build_type"] == "Release" and context["git_commit"] != "unknown"
     runs = [b for b in data["benchmarks"] if b["run_type"] == "iteration"]
@@ -54,13 +56,17 @@ def test_benchmark_results_follow_the_schema(exp) -> None:
         assert fields and all(FIELD.match(f) for f in fields), b["run_name"]
         if any(f.startswith("n:") for f in fields):
             assert int(dict(f.split(":") for f in fields)["n"]) >= 1
-    reps = exp.profiles["quick"].repetitions
-    per_name = Counter(b["run_name"] for b in runs)
-    assert set(per_name.values()) == {reps}
-    indices = Counter((b["run_name"], b["repetition_index"]) for b in runs)
+    quick = exp.profiles["quick"]
+    kept = {p["index"] for p in data["bvhlab_processes"] if p["status"] == "kept"}
+    assert len(kept) == quick.processes
+    per_name = Counter((b["bvhlab_process"], b["run_name"]) for b in runs if b["bvhlab_process"] in kept)
+    assert set(per_name.values()) == {quick.repetitions}
+    assert len(per_name) == quick.processes * len({name for _, name in per_name})
+    indices = Counter((b["bvhlab_process"], b["run_name"], b["repetition_index"]) for b in runs)
     assert all(v == 1 for v in indices.values())
-    medians = {b["run_name"] for b in data["benchmarks"] if b.get("aggregate_name") == "median"}
-    assert medians == set(per_name)
+    assert all(b["run_type"] == "iteration" for b in data["benchmarks"]), "no aggregates of a process"
+    for b in runs:  # the host probe's counters, which the rule of disturbed repetitions reads
+        assert all(k in b for k in PROBE_COUNTERS), b["name"]
 
 
 SECONDS = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
@@ -96,16 +102,22 @@ def test_google_benchmark_compare_reads_our_json(tmp_path: Path) -> None:
     assert "OVERALL_GEOMEAN" in out.stdout
 
 
-def old_process_times_schema(path: Path) -> bool:
-    return json.loads(path.read_text()).get("kind") == "process_times"
+def old_schema(path: Path) -> str | None:
+    """Why a committed file cannot be checked as the runner writes results now, or None."""
+    data = json.loads(path.read_text())
+    if data.get("kind") == "process_times":
+        return "in its own old schema, not Google Benchmark's"
+    if "bvhlab_processes" not in data and data.get("context", {}).get("bvhlab_schema") == "1":
+        return "from one process, before the runner merged several (schema 1)"
+    return None
 
 
 @needs_compare
 @pytest.mark.parametrize("exp", EXPERIMENTS, ids=lambda e: e.name)
 def test_committed_results_are_accepted_and_open_in_compare(exp) -> None:
     path = COMMITTED / exp.output
-    if exp.kind == "process" and old_process_times_schema(path):
-        pytest.skip(f"{path} is in its own old schema, not Google Benchmark's, until measured again")
+    if (why := old_schema(path)) is not None:
+        pytest.skip(f"{path} is {why}, until measured again")
     check_results(path, exp, "full")
     out = subprocess.run(["/usr/bin/python3", str(COMPARE), "benchmarks", str(path), str(path)],
                          capture_output=True, text=True)

@@ -1,10 +1,13 @@
 #!/usr/bin/python3
-"""Runs experiments as their declarative files say, one at a time, and writes each one's results atomically.
+"""Runs experiments as their declarative files say, each as several processes interleaved across experiments, and writes each one's results atomically.
 
     experiments/run.py experiments/NAME.json... --profile full|quick --bin build/release/bin
         --results results/MACHINE [--only-stale]
 
-With --only-stale it runs only the experiments whose results are missing or older than their
+Each experiment runs as its profile's number of separate processes, pinned to its CPUs, in
+round robin across the experiments (experiments/processes.py); a process the host disturbed too
+much runs again later, within a budget (experiments/host_rule.py). An experiment's results file
+is written when its last process ends. With --only-stale it runs only the experiments whose results are missing or older than their
 experiment file or binary (process_times: or its module). It holds a lock on the machine's
 measurements for the whole run; a second run waits for it. A results file is replaced, atomically,
 only by a run that completed and wrote Google Benchmark JSON with the declared repetitions and
@@ -21,6 +24,7 @@ import os
 import shlex
 import signal
 import sys
+import time
 from pathlib import Path
 from typing import NoReturn
 
@@ -31,7 +35,8 @@ from analysis.util.atomic import write_atomic  # noqa: E402
 import children  # noqa: E402
 from measure_lock import DEFAULT_LOCK, measuring  # noqa: E402
 from progress import RunProgress  # noqa: E402
-from results_check import check_document  # noqa: E402
+from processes import (ExperimentRuns, Job, available_cpus, cpus_for, interleaved, now_iso,  # noqa: E402
+                       parse_process, probed, runner_aside)
 from spec import MIN_REPETITIONS, Experiment, ExperimentError, load_experiment  # noqa: E402
 import process_times  # noqa: E402
 import temps  # noqa: E402
@@ -113,36 +118,56 @@ def make_results_folder(results: Path) -> None:
         raise ExperimentError(f"{results}: cannot be made a folder (a part of its path is a file)") from None
 
 
-def measure(exp: Experiment, profile: str, binary: Path, progress: RunProgress) -> bytes | str:
-    """The binary's results as text: through a pipe, so it writes no file of its own."""
+def measure(exp: Experiment, profile: str, binary: Path, cpus: list[int],
+            progress: RunProgress) -> bytes | str:
+    """One process's results as text: through a pipe, so it writes no file of its own."""
     if exp.kind == "process":
-        return process_times.measure(exp, profile, binary, progress.line)
+        return process_times.measure(exp, profile, binary, progress.line, cpus)
     done = children.run(command(exp, profile, binary, children.OUTPUT), on_line=progress.line,
-                        on_tick=progress.tick)
+                        on_tick=progress.tick, cpus=cpus)
     if done.status != 0:
         raise ExperimentError(f"{exp.binary} failed with exit status {done.status}", done.status)
     return done.output
 
 
-def run(exp: Experiment, path: Path, profile: str, bin_dir: Path, results: Path,
-        progress: RunProgress) -> Path:
-    binary = binary_of(exp, path, bin_dir)
-    final = results / exp.output
-    progress.start(f"{exp.name} ({profile}): {exp.description}")
+def run_job(job: Job, runs: ExperimentRuns, args: argparse.Namespace, progress: RunProgress) -> bool:
+    """Runs one process of an experiment and adds it to the experiment's runs; True when the host
+    disturbed it so much that it is to run again."""
+    exp = job.exp
+    binary = binary_of(exp, job.path, args.bin)
+    cpus = cpus_for(exp, args.profile, available_cpus())
+    progress.start(f"{job.label} ({args.profile}, CPU {','.join(map(str, cpus))}): {exp.description}")
+    final = args.results / exp.output
+    started, clock = now_iso(), time.monotonic()
     try:
         try:
-            text = measure(exp, profile, binary, progress)
-            check_document(text, exp, profile, f"{binary}'s results")
+            with runner_aside(cpus):
+                text = measure(exp, args.profile, binary, cpus, progress)
+            process = parse_process(text, exp, args.profile, f"{binary}'s results",
+                                    len(runs.processes), cpus, started, time.monotonic() - clock)
         except ExperimentError as e:
             raise ExperimentError(f"{e}; {final} left as it was", e.exit_status) from None
-        try:
-            write_atomic(final, text)
-        except OSError as e:  # it names the file
-            raise ExperimentError(f"{e}; the previous file is left as it was", 5) from None
     except BaseException:
         progress.clear()
         raise
-    progress.finish(f"wrote {final}")
+    again = runs.add(process)
+    judged = (f"{process.disturbed} of {len(process.entries)} repetitions disturbed"
+              if probed(process.entries) else "no host probe in its repetitions")
+    progress.finish(judged + ("; the host disturbed it too much: it will run again" if again else ""))
+    return again
+
+
+def write_results(runs: ExperimentRuns, results: Path, progress: RunProgress) -> Path:
+    final = results / runs.exp.output
+    try:
+        text = runs.merged()
+    except ExperimentError as e:
+        raise ExperimentError(f"{e}; {final} left as it was", e.exit_status) from None
+    try:
+        write_atomic(final, text)
+    except OSError as e:  # it names the file
+        raise ExperimentError(f"{e}; the previous file is left as it was", 5) from None
+    progress.say(f"run.py: wrote {final} ({len(runs.kept())} processes, {runs.replaced} run again)")
     return final
 
 
@@ -196,9 +221,20 @@ def measure_all(args: argparse.Namespace, exps: list[tuple[Experiment, Path]], c
         elif len(todo) > 1:
             say(f"measuring {len(todo)} experiments: {names}")
         make_results_folder(args.results)
-        progress = RunProgress([e.name for e, _ in todo], sys.stderr)
-        for exp, path in todo:
-            run(exp, path, args.profile, args.bin, args.results, progress)
+        jobs = interleaved(todo, args.profile)
+        runs = {e.name: ExperimentRuns(e, p, args.profile) for e, p in todo}
+        progress = RunProgress([j.label for j in jobs], sys.stderr)
+        at = 0
+        while at < len(jobs):
+            job = jobs[at]
+            at += 1
+            experiment = runs[job.exp.name]
+            if run_job(job, experiment, args, progress):
+                again = Job(job.exp, job.path, job.index + experiment.exp.profiles[args.profile].processes)
+                jobs.append(again)
+                progress.names.append(again.label)
+            elif experiment.complete():
+                write_results(experiment, args.results, progress)
 
 
 def main(argv: list[str]) -> int:

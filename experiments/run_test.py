@@ -13,14 +13,26 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
+from results_check import check_results  # noqa: E402
+from spec import load_experiment  # noqa: E402
 
 # Writes Google Benchmark JSON with two benchmarks and --benchmark_repetitions of each, and
-# prints the progress lines cpp/bench/progress_reporter.cpp prints.
+# prints the progress lines cpp/bench/progress_reporter.cpp prints. With $FAKE_PROBE naming a
+# file, each repetition carries the host probe's counters, and the first run (the file not yet
+# there) saw another process on its CPU all along.
 FAKE_BINARY = textwrap.dedent("""\
     #!/usr/bin/python3
-    import json, sys
+    import json, os, sys
     flags = dict(a[2:].split("=", 1) for a in sys.argv[1:])
     reps = int(flags["benchmark_repetitions"])
+    probe, host = os.environ.get("FAKE_PROBE"), {}
+    if probe:
+        first = not os.path.exists(probe)
+        open(probe, "a").write("ran\\n")
+        host = {"host_started_s": 0.1, "host_wall_s": 0.02, "host_calibration_compute_ns": 100.0,
+                "host_calibration_cache_ns": 50.0, "host_calibration_memory_ns": 90.0,
+                "host_steal_s": 0.0, "host_idle_s": 0.0,
+                "host_involuntary_switches": 500 if first else 0}
     names = ["BM_Build/n:10", "BM_Build/n:100"]
     print(f"timing {len(names)} benchmarks x {reps} repetitions, in random order", file=sys.stderr)
     entries = []
@@ -28,7 +40,7 @@ FAKE_BINARY = textwrap.dedent("""\
         for r in range(reps):
             entries.append({"name": name, "run_name": name, "run_type": "iteration",
                             "repetitions": reps, "repetition_index": r, "iterations": 1,
-                            "real_time": 1.0, "cpu_time": 1.0, "time_unit": "ms"})
+                            "real_time": 1.0, "cpu_time": 1.0, "time_unit": "ms", **host})
             done = i * reps + r + 1
             print(f"  [{done}/{len(names) * reps} repetitions, {i + (r + 1 == reps)}/{len(names)}"
                   " benchmarks done]", file=sys.stderr, flush=True)
@@ -49,10 +61,10 @@ def experiment(tmp_path: Path, name: str) -> Path:
     binary.write_text(FAKE_BINARY.replace("EXPERIMENT", name))
     binary.chmod(0o755)
     path = tmp_path / f"{name}.json"
-    profile = {"repetitions": 3, "min_time": 0.01, "args": {"spheres": [10, 100]}}
+    profile = {"processes": 2, "repetitions": 3, "min_time": 0.01, "args": {"spheres": [10, 100]}}
     path.write_text(json.dumps({"name": name, "binary": binary.name, "description": f"{name} test",
                                 "output": f"{name}.json",
-                                "profiles": {"full": profile | {"repetitions": 9}, "quick": profile}}))
+                                "profiles": {"full": profile | {"processes": 3}, "quick": profile}}))
     return path
 
 
@@ -62,19 +74,53 @@ def run_args(tmp_path: Path, *args: str | Path) -> list[str]:
             "--lock", str(tmp_path / "measure.lock")]
 
 
-def run_py(tmp_path: Path, *args: str | Path) -> subprocess.CompletedProcess:
-    return subprocess.run(run_args(tmp_path, *args), capture_output=True, text=True, timeout=60)
+def run_py(tmp_path: Path, *args: str | Path,
+           env: dict[str, str] | None = None) -> subprocess.CompletedProcess:
+    return subprocess.run(run_args(tmp_path, *args), capture_output=True, text=True, timeout=60,
+                          env=None if env is None else {**os.environ, **env})
 
 
-def test_a_run_counts_experiments_and_repetitions_to_the_end(tmp_path: Path) -> None:
+def starts(stderr: str) -> list[str]:
+    """The processes in the order the run started them: "alpha #1", ..."""
+    return [line.split(", ", 1)[1].split(" (")[0] for line in stderr.splitlines()
+            if line.startswith("== experiment ") and " (quick, CPU " in line]
+
+
+def test_a_run_interleaves_the_processes_and_counts_them_to_the_end(tmp_path: Path) -> None:
     a, b = experiment(tmp_path, "alpha"), experiment(tmp_path, "beta")
     result = run_py(tmp_path, a, b)
     assert result.returncode == 0, result.stderr
-    assert "== experiment 1 of 2, alpha (quick)" in result.stderr
-    assert "== experiment 2 of 2, beta: 6/6 repetitions, 2/2 benchmarks" in result.stderr
+    assert starts(result.stderr) == ["alpha #1", "beta #1", "alpha #2", "beta #2"]
+    assert "== experiment 1 of 4, alpha #1 (quick, CPU " in result.stderr
+    assert "== experiment 4 of 4, beta #2: 6/6 repetitions, 2/2 benchmarks" in result.stderr
     assert "[6/6 repetitions" not in result.stderr, "the binary's own lines are not passed on"
     assert result.stdout == ""
+    lines = result.stderr.splitlines()
+    results = tmp_path / "results"
+    wrote = lines.index(f"run.py: wrote {results / 'alpha.json'} (2 processes, 0 run again)")
+    fourth = next(k for k, line in enumerate(lines)
+                  if line.startswith("== experiment 4 of 4, beta #2 ("))
+    assert wrote < fourth, "an experiment's file is written when its last process ends"
+    assert f"run.py: wrote {tmp_path / 'results' / 'beta.json'} (2 processes, 0 run again)" in lines
     assert sorted(p.name for p in (tmp_path / "results").iterdir()) == ["alpha.json", "beta.json"]
+    for name, path in (("alpha", a), ("beta", b)):
+        check_results(tmp_path / "results" / f"{name}.json", load_experiment(path), "quick")
+
+
+def test_a_process_the_host_disturbed_runs_again_and_stays_in_the_file(tmp_path: Path) -> None:
+    a = experiment(tmp_path, "alpha")
+    result = run_py(tmp_path, a, env={"FAKE_PROBE": str(tmp_path / "probe.log")})
+    assert result.returncode == 0, result.stderr
+    assert starts(result.stderr) == ["alpha #1", "alpha #2", "alpha #3"]
+    assert ("6 of 6 repetitions disturbed; the host disturbed it too much: it will run again"
+            in result.stderr)
+    assert "== experiment 3 of 3, alpha #3: " in result.stderr
+    assert f"wrote {tmp_path / 'results' / 'alpha.json'} (2 processes, 1 run again)" in result.stderr
+    written = tmp_path / "results" / "alpha.json"
+    check_results(written, load_experiment(a), "quick")
+    listed = json.loads(written.read_text())["bvhlab_processes"]
+    assert [(p["index"], p["status"], p["disturbed"]) for p in listed] == \
+        [(0, "replaced", 6), (1, "kept", 0), (2, "kept", 0)]
 
 
 def test_only_stale_experiments_are_measured_again(tmp_path: Path) -> None:
@@ -87,7 +133,7 @@ def test_only_stale_experiments_are_measured_again(tmp_path: Path) -> None:
     os.utime(tmp_path / "bin" / "bench_beta", (later, later))
     third = run_py(tmp_path, "--only-stale", a, b)
     assert "measuring 1 of 2 experiments (1 up to date): beta" in third.stderr
-    assert "== experiment 1 of 1, beta" in third.stderr
+    assert starts(third.stderr) == ["beta #1", "beta #2"]
 
 
 def test_a_results_file_without_every_repetition_is_refused(tmp_path: Path) -> None:

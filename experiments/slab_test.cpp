@@ -3,7 +3,9 @@
 // code in place of mine, and mine seemed to do a little better." Every box test, measured twice:
 // over a fixed batch of ray-box pairs at controlled hit rates (branch prediction is the point),
 // and in situ, tracing the whole image with each. Each first agrees with the double-precision
-// reference on the batch, and gives the reference image.
+// reference on the batch, and gives the reference image. Whether the box test is the bottleneck
+// is the in-situ ablation's to say: the same image through the same traversal with the
+// homework's test evaluated twice at every box, whose extra time is the test's own cost there.
 
 #include <algorithm>
 #include <tuple>
@@ -93,6 +95,27 @@ void register_slab(const std::vector<uint64_t>& rates, const std::vector<uint64_
   }
 }
 
+/* The ablation at each n: recursive/williams with each box test made twice (SlabTwice), timed
+   and counted as BM_Trace, whatever --slabs lists. */
+void register_box_test_twice(const std::vector<uint64_t>& sizes) {
+  const Traversal& twice = box_test_twice_traversal();
+  for (const uint64_t n : sizes) {
+    auto p = std::make_shared<Prepared>(prepare(n, "homework"));
+    require_reference_image("recursive/williams with the box test twice", n,
+                            trace_frame(p->view(), Camera{}, twice));
+    const TreeCounters counters = tree_counters(*p, twice);
+    add_benchmark(bench_name("BM_BoxTestTwice", {{"builder", "homework"},
+                                                 {"traversal", "recursive"},
+                                                 {"slab", "williams"},
+                                                 {"n", std::to_string(n)}}),
+                  [p, &twice, counters](benchmark::State& state) {
+                    time_trace(state, p->view(), twice);
+                    set_counters(state, counters);
+                  })
+        ->Unit(benchmark::kMillisecond);
+  }
+}
+
 void register_all(ExperimentArgs& args) {
   const auto rates = args.integers("hit_rates", {10, 50, 90}, 0, 100);
   const auto sizes = args.integers("spheres", {10000, 1000000}, 1, Node::kMaxPrims - 1);
@@ -104,6 +127,7 @@ void register_all(ExperimentArgs& args) {
   progress("checking every box test on the batches and the images");
   std::apply([&](auto... slab) { (register_slab<decltype(slab)>(rates, sizes, only), ...); },
              Slabs{});
+  register_box_test_twice(sizes);
 }
 
 }  // namespace

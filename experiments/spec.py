@@ -12,7 +12,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 KINDS = ("benchmark", "process")
-MIN_REPETITIONS = {"full": 9, "quick": 3}
+MIN_REPETITIONS = {"full": 3, "quick": 2}  # in each process
+MIN_PROCESSES = {"full": 3, "quick": 2}
 FILE_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.+-]*")
 FLAG = re.compile(r"[a-z][a-z0-9_-]*")
 WORD = re.compile(r"[A-Za-z0-9_.:+-]+")  # a value of a flag: no commas, which separate them
@@ -30,6 +31,7 @@ class ExperimentError(Exception):
 
 @dataclass(frozen=True)
 class Profile:
+    processes: int  # separate processes of the binary, each with every repetition
     repetitions: int
     min_time: float
     args: dict[str, list[int | str]]
@@ -59,6 +61,9 @@ def _field(obj: dict, key: str, kind: type | tuple, where: str) -> object:
 def _profile(obj: dict, name: str, where: str, kind: str) -> Profile:
     p = _field(obj, name, dict, where)
     at = f"{where}: profiles.{name}"
+    processes = _field(p, "processes", int, at)
+    if processes < MIN_PROCESSES[name]:
+        raise ExperimentError(f"{at}: field 'processes' must be at least {MIN_PROCESSES[name]}")
     reps = _field(p, "repetitions", int, at)
     if reps < MIN_REPETITIONS[name]:
         raise ExperimentError(f"{at}: field 'repetitions' must be at least {MIN_REPETITIONS[name]}")
@@ -83,7 +88,7 @@ def _profile(obj: dict, name: str, where: str, kind: str) -> Profile:
         if odd:
             raise ExperimentError(f"{at}: field 'args.{key}': {odd[0]!r} is not a name "
                                   "(letters, digits and _.:+- only)")
-    return Profile(reps, float(min_time), args)
+    return Profile(processes, reps, float(min_time), args)
 
 
 ARGS_KEY = "bvhlab_args"

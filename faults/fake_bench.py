@@ -133,12 +133,14 @@ def bad_output(fault: str, experiment: str, repetitions: int) -> bytes:
 SCRIPT = textwrap.dedent("""\
     #!/usr/bin/python3
     import os, signal, subprocess, sys, time
-    PAYLOAD, STATUS, MODE = {payload!r}, {status!r}, {mode!r}
+    PAYLOAD, STATUS, MODE, LATER = {payload!r}, {status!r}, {mode!r}, {later!r}
     flags = dict(a[2:].split("=", 1) for a in sys.argv[1:] if "=" in a)
     seen = os.environ.get("FAKE_SEEN")
     if seen:  # what it was asked to do, and who it is, for the test to look at
         with open(seen, "a") as f:
             f.write(repr({{"argv": sys.argv, "pid": os.getpid(), "ppid": os.getppid()}}) + "\\n")
+    if seen and LATER is not None and len(open(seen).readlines()) > 1:
+        PAYLOAD, MODE = LATER  # the runner's second run of it, or a later one
     signal.signal(signal.SIGINT, signal.SIG_DFL)  # dies of it quietly, as a C++ binary does
     print("timing 2 benchmarks x 3 repetitions, in random order", file=sys.stderr, flush=True)
     if MODE == "stubborn":
@@ -160,12 +162,13 @@ SCRIPT = textwrap.dedent("""\
 
 
 def install(bin_dir: Path, name: str, payload: bytes | None, status: int = 0,
-            mode: str = "write") -> Path:
+            mode: str = "write", later: tuple[bytes | None, str] | None = None) -> Path:
     """Writes the stand-in `bin_dir/name`: it writes `payload` to --benchmark_out (nothing if
     None) and exits `status`; mode "sleep" sleeps first, "stubborn" ignores SIGTERM too,
-    "parent" starts a `sleep` child first. $FAKE_SEEN names a file it logs its argv and pid in."""
+    "parent" starts a `sleep` child first. $FAKE_SEEN names a file it logs its argv and pid in;
+    `later`, if given, is the payload and mode of every run of it but the first it logged."""
     bin_dir.mkdir(parents=True, exist_ok=True)
     binary = bin_dir / name
-    binary.write_text(SCRIPT.format(payload=payload, status=status, mode=mode))
+    binary.write_text(SCRIPT.format(payload=payload, status=status, mode=mode, later=later))
     binary.chmod(0o755)
     return binary

@@ -8,6 +8,7 @@ import hashlib
 import json
 import os
 import subprocess
+import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -15,13 +16,22 @@ from pathlib import Path
 from faults import fake_bench, sandbox
 
 REPO = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(REPO / "experiments"))
+from results_check import check_results  # noqa: E402
+from spec import load_experiment  # noqa: E402
+
 RUN_PY = REPO / "experiments" / "run.py"
 PREVIOUS = b'{"previous": "results", "kept": "byte for byte"}\n'
 NAME = "alpha"
-REPETITIONS = 3  # the quick profile's
+REPETITIONS = 3  # the quick profile's, in each process
+PROCESSES = 2  # the quick profile's: the stand-in runs this many times
 # The runner's lines that are news, not errors.
 NOTES = ("run.py: waiting: ", "run.py: the other measuring run ended", "run.py: removed ",
          "run.py: measuring ")
+
+
+def quick_profile(args: dict) -> dict:
+    return {"processes": PROCESSES, "repetitions": REPETITIONS, "min_time": 0.01, "args": args}
 
 
 @dataclass(frozen=True)
@@ -53,17 +63,18 @@ class Lab:
     def env(self) -> dict[str, str]:
         return {**os.environ, "FAKE_SEEN": str(self.seen), "BVHLAB_CALLER": "fault test"}
 
-    def fake(self, payload: bytes | None, status: int = 0, mode: str = "write") -> Path:
-        return fake_bench.install(self.bin, f"bench_{NAME}", payload, status, mode)
+    def fake(self, payload: bytes | None, status: int = 0, mode: str = "write",
+             later: tuple[bytes | None, str] | None = None) -> Path:
+        return fake_bench.install(self.bin, f"bench_{NAME}", payload, status, mode, later)
 
     def good(self) -> bytes:
         return fake_bench.text(fake_bench.document(NAME, REPETITIONS))
 
     def write_experiment(self, **changes: object) -> Path:
-        profile = {"repetitions": REPETITIONS, "min_time": 0.01, "args": fake_bench.ARGS}
+        profile = quick_profile(fake_bench.ARGS)
         obj: dict = {"name": NAME, "binary": f"bench_{NAME}", "description": "a fault test",
                      "output": f"{NAME}.json",
-                     "profiles": {"full": profile | {"repetitions": 9}, "quick": profile}}
+                     "profiles": {"full": profile | {"processes": 3}, "quick": profile}}
         for key, value in changes.items():
             if value is None:
                 obj.pop(key, None)
@@ -72,6 +83,21 @@ class Lab:
         self.experiment.parent.mkdir(exist_ok=True)
         self.experiment.write_text(json.dumps(obj))
         return self.experiment
+
+    def written(self) -> dict:
+        """The results file the runner wrote, checked: the runner's own check accepts it, and it
+        merges PROCESSES runs of the stand-in's good output, every repetition of each, kept."""
+        path = self.results / f"{NAME}.json"
+        check_results(path, load_experiment(self.experiment), "quick")
+        data = json.loads(path.read_bytes())
+        good = json.loads(self.good())
+        runs = [e for e in good["benchmarks"] if e["run_type"] == "iteration"]
+        assert data["benchmarks"] == [e | {"bvhlab_process": k}
+                                      for k in range(PROCESSES) for e in runs]
+        assert [(p["index"], p["status"]) for p in data["bvhlab_processes"]] == \
+            [(k, "kept") for k in range(PROCESSES)]
+        assert data["context"] == good["context"] | {"bvhlab_schema": "2"}
+        return data
 
     def logged(self) -> list[dict]:
         if not self.seen.exists():

@@ -17,13 +17,14 @@ from faults import sandbox
 from faults.lab import PREVIOUS, REPO, RUN_PY, refused
 
 sys.path.insert(0, str(REPO / "experiments"))
+from host_rule import PROBE_COUNTERS  # noqa: E402
 from results_check import check_results  # noqa: E402
 from spec import load_experiment  # noqa: E402
 
 BIN = os.environ.get("BVHLAB_BIN")
 # experiment: its quick profile's args, fewer, and a line the runner passes on mid-run
 CASES = {
-    "process_times": ({"spheres": [1, 10, 100]}, "== experiment 1 of 1"),
+    "process_times": ({"spheres": [1, 10, 100]}, "== experiment 2 of 2"),  # its first process done
     "split_axis": ({"spheres": [10000], "builders": ["homework", "longest_axis"]},
                    "verifying every variant"),
 }
@@ -76,6 +77,10 @@ def test_a_real_quick_experiment_runs_end_to_end(tmp_path: Path, name: str) -> N
     written = tmp_path / "results" / exp.output
     check_results(written, exp, "quick")
     assert sorted(os.listdir(tmp_path / "results")) == [exp.output]
+    data = json.loads(written.read_text())
+    assert len({e["bvhlab_process"] for e in data["benchmarks"]}) >= exp.profiles["quick"].processes
+    if exp.kind == "benchmark":  # the host probe's counters, which tell a disturbed repetition
+        assert all(k in e for e in data["benchmarks"] for k in PROBE_COUNTERS)
 
 
 @pytest.mark.parametrize("name", sorted(CASES))

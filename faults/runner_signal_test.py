@@ -59,6 +59,16 @@ def test_a_signal_is_passed_on_and_the_run_ends_clean(lab: Lab, signum: int) -> 
     assert lock_is_free(lab)
 
 
+def test_a_signal_in_a_later_process_writes_nothing_of_the_first(lab: Lab) -> None:
+    lab.fake(lab.good(), later=(lab.good(), "sleep"))
+    outcome = sandbox.run_and_signal(lab.command(), signal.SIGTERM, WHEN, env=lab.env(), timeout=60)
+    refused(outcome, 128 + signal.SIGTERM, "interrupted by SIGTERM", "every results file left as it was")
+    assert len(lab.logged()) == 2, "the signal came in the second process"
+    nothing_left_running(lab)
+    previous_kept(lab)
+    assert lock_is_free(lab)
+
+
 @pytest.mark.parametrize("mode", ["stubborn", "parent"])
 def test_a_binary_that_ignores_sigterm_or_has_a_child_still_ends(lab: Lab, mode: str) -> None:
     lab.fake(lab.good(), mode=mode)
@@ -134,4 +144,4 @@ def test_after_a_sigkill_the_binary_dies_too_and_the_next_run_cleans_up(lab: Lab
     assert again.status == 0, again.stderr
     assert f"removed {stale}, a temporary file pid {fake['ppid']} left behind" in again.stderr
     assert sorted(os.listdir(lab.results)) == [f"{NAME}.json"]
-    assert (lab.results / f"{NAME}.json").read_bytes() == lab.good()
+    lab.written()

@@ -12,7 +12,8 @@ from pathlib import Path
 import pytest
 
 from faults import fake_bench, sandbox
-from faults.lab import NAME, REPETITIONS, REPO, Lab, make_lab, previous_kept, refused, run
+from faults.lab import (NAME, PROCESSES, REPETITIONS, REPO, Lab, make_lab, previous_kept,
+                        quick_profile, refused, run)
 
 
 @pytest.fixture
@@ -23,8 +24,19 @@ def lab(tmp_path: Path) -> Lab:
 def test_a_good_output_replaces_the_previous_file_whole(lab: Lab) -> None:
     outcome = run(lab)
     assert outcome.status == 0, outcome.stderr
-    assert (lab.results / f"{NAME}.json").read_bytes() == lab.good()
+    lab.written()
     assert sorted(os.listdir(lab.results)) == [f"{NAME}.json"]
+    assert len(lab.logged()) == PROCESSES
+    assert f"wrote {lab.results / NAME}.json ({PROCESSES} processes, 0 run again)" in outcome.stderr
+
+
+def test_a_bad_output_of_a_later_process_keeps_the_previous_file(lab: Lab) -> None:
+    """The first process was good, the second is not: nothing of the first is written."""
+    lab.fake(lab.good(), later=(fake_bench.bad_output("nan_real_time", NAME, REPETITIONS), "write"))
+    refused(run(lab), 2, fake_bench.BAD_OUTPUTS["nan_real_time"][1],
+            f"{lab.results / NAME}.json left as it was")
+    assert len(lab.logged()) == 2
+    previous_kept(lab)
 
 
 @pytest.mark.parametrize("fault", sorted(fake_bench.BAD_OUTPUTS))
@@ -127,8 +139,8 @@ def test_an_experiment_that_lacks_a_field_or_leaves_its_folders_is_refused(
                                   "benchmark_repetitions"])
 def test_an_experiment_cannot_set_google_benchmarks_flags(lab: Lab, flag: str) -> None:
     escape = lab.root / "escaped.json"
-    profile = {"repetitions": REPETITIONS, "min_time": 0.01, "args": {flag: [str(escape)]}}
-    lab.write_experiment(profiles={"full": profile | {"repetitions": 9}, "quick": profile})
+    profile = quick_profile({flag: [str(escape)]})
+    lab.write_experiment(profiles={"full": profile | {"processes": 3}, "quick": profile})
     refused(run(lab), 2, f"'args.{flag}'")
     assert not escape.exists() and lab.logged() == []
     previous_kept(lab)
@@ -136,10 +148,13 @@ def test_an_experiment_cannot_set_google_benchmarks_flags(lab: Lab, flag: str) -
 
 def test_the_binary_gets_one_output_flag_the_runners_own(lab: Lab) -> None:
     assert run(lab).status == 0
-    (argv,) = [entry["argv"] for entry in lab.logged()]
-    outputs = [a for a in argv if a.startswith(("--benchmark_out", "--benchmark_format"))]
-    assert len(outputs) == 2 and outputs[0].startswith("--benchmark_out=/dev/fd/")
-    assert outputs[1] == "--benchmark_out_format=json"
+    argvs = [entry["argv"] for entry in lab.logged()]
+    assert len(argvs) == PROCESSES
+    for argv in argvs:
+        outputs = [a for a in argv if a.startswith(("--benchmark_out", "--benchmark_format"))]
+        assert len(outputs) == 2 and outputs[0].startswith("--benchmark_out=/dev/fd/")
+        assert outputs[1] == "--benchmark_out_format=json"
+        assert f"--benchmark_repetitions={REPETITIONS}" in argv
 
 
 def test_the_runner_reaches_no_shell() -> None:
@@ -224,7 +239,7 @@ def test_a_stale_temporary_is_removed_by_the_next_run(lab: Lab) -> None:
     assert outcome.status == 0, outcome.stderr
     assert f"removed {stale}" in outcome.stderr
     assert not stale.exists() and other.read_text() == "being written"
-    assert (lab.results / f"{NAME}.json").read_bytes() == lab.good()
+    lab.written()
     assert sorted(os.listdir(lab.results)) == sorted([f"{NAME}.json", other.name])
 
 

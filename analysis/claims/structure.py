@@ -3,47 +3,59 @@ of the better builders against the homework tree."""
 from __future__ import annotations
 
 from analysis import stats
-from analysis.claims.claim import HYPOTHESES, Claim, Frames, by_n, untested
+from analysis.claims import margins
+from analysis.claims.claim import HYPOTHESES, Claim, Frames, by_n, family_text, untested
+from analysis.claims.margins import REALISTIC_SPP
 from analysis.load.registries import Registries
 from analysis.tables import break_even as tb
 from analysis.util import fmt
 
-REALISTIC_SPP = 64  # samples per pixel a realistic image takes, at most, for (i)
+
+def _scene_verdict(at, level: float) -> tuple[str, str, object]:
+    """One scene family at its largest N: the verdict, its words, and the row reported."""
+    vs = [stats.verdict(r.trace_ratio_lo, r.trace_ratio_hi, margins.I) for r in at.itertuples()]
+    ok = at[[v == stats.SUPPORTED for v in vs]]
+    best = ok.loc[ok["k_star"].idxmin()] if len(ok) else at.loc[at["trace_ratio"].idxmin()]
+    if len(ok) and best.k_star <= REALISTIC_SPP:
+        k = "the first image" if best.k_star <= 1 else f"k >= {fmt.sig(best.k_star, 2)} spp"
+        return stats.SUPPORTED, f"{best.builder} pays off at {k}", best
+    if len(ok):
+        return stats.REFUTED, f"only after {fmt.sig(best.k_star, 2)} spp ({best.builder})", best
+    v = stats.combine(vs)
+    return (v if v in (stats.REFUTED, stats.EQUIVALENT) else stats.INCONCLUSIVE,
+            f"no better builder traces at least {fmt.percent(stats.FASTER - 1, 2)} faster", best)
 
 
 def _claim_i_measured(frames: Frames, scene_families: tuple[str, ...]) -> Claim | None:
-    """(i) from the break-even of scene_families, else of modern_trees (uniform only)."""
+    """(i) from the break-even of scene_families, else of modern_trees (uniform only). The
+    family: every better builder against the homework tree at each scene's largest N."""
     if frames.get("scene_families") is not None:
-        exps, t = ("scene_families",), tb.table(frames["scene_families"], scene_families)
+        exps, df = ("scene_families",), frames["scene_families"]
         source = "scene_families (cold builds)"
     elif frames.get("modern_trees") is not None:
-        exps, t = ("modern_trees",), tb.table(tb.from_modern_trees(frames["modern_trees"]), scene_families)
+        exps, df = ("modern_trees",), tb.from_modern_trees(frames["modern_trees"])
         source = "modern_trees (the uniform scene only; build + collapse for wide trees)"
     else:
         return None
+    k = sum(len(at) for at in tb.largest(tb.table(df, scene_families)).values())
+    if not k:
+        return None
+    level = stats.bonferroni(k)
     per, parts, first = [], [], None
-    for scene, at in tb.largest(t).items():
-        ok = at[at["trace_ratio_hi"] < 1]
-        best = ok.loc[ok["k_star"].idxmin()] if len(ok) else at.loc[at["trace_ratio"].idxmin()]
+    for scene, at in tb.largest(tb.table(df, scene_families, level)).items():
+        verdict, words, best = _scene_verdict(at, level)
         first = first if first is not None else (scene, best)
-        if len(ok) and best.k_star <= REALISTIC_SPP:
-            per.append(stats.SUPPORTED)
-            k = "the first image" if best.k_star <= 1 else f"k >= {fmt.sig(best.k_star, 2)} spp"
-            parts.append(f"{scene}: {best.builder} pays off at {k}")
-        elif len(ok):
-            per.append(stats.REFUTED)
-            parts.append(f"{scene}: only after {fmt.sig(best.k_star, 2)} spp ({best.builder})")
-        else:
-            per.append(stats.REFUTED if at["trace_ratio_lo"].min() > 1 else stats.UNCLEAR)
-            parts.append(f"{scene}: no better builder traces distinguishably faster")
+        per.append(verdict)
+        parts.append(f"{scene}: {words}")
     scene, r = first
     sentence = (f"From {source}, at each family's largest N, the better builder that pays off "
                 f"soonest: {'; '.join(parts)} (k* = (B_x − B_homework) / (T_homework − T_x) "
                 f"images; 'realistic' taken as at most {REALISTIC_SPP} samples per pixel, and "
-                "k images of primary rays as k times one).")
+                f"k images of primary rays as k times one; trace ratios at {family_text(k)}).")
     return Claim("i", HYPOTHESES["i"], stats.combine(per),
                  f"{r.builder} ÷ homework trace, {scene}, N = {fmt.count(r.n)}", r.trace_ratio,
-                 r.trace_ratio_lo, r.trace_ratio_hi, sentence, exps)
+                 r.trace_ratio_lo, r.trace_ratio_hi, sentence, exps, margin=margins.I.text,
+                 level=level)
 
 
 def claim_i(frames: Frames, registries: Registries | None) -> Claim:

@@ -1,123 +1,162 @@
-"""Claims about tracing: (d) the box test is the bottleneck, (e) Williams beats Smits, (f) a
-non-recursive traversal is faster, (g) N far from a power of two."""
+"""Claims about tracing: (d) the box test is the bottleneck, (e) Williams beats Smits by a
+little, (f) a non-recursive traversal is faster. (g), N far from a power of two, is
+analysis.claims.thin_boxes's."""
 from __future__ import annotations
 
-import numpy as np
-
 from analysis import stats
-from analysis.claims.claim import (HYPOTHESES, NAN, Claim, Frames, by_n, compare, missing,
-                                   per_n_ratios, range_text, split_text, untested)
-from analysis.tables.power_of_two import kind
+from analysis.load.homework import at_homework_image
+from analysis.claims import margins
+from analysis.claims.claim import (HYPOTHESES, Claim, Frames, Result, by_n, common_ns, compare,
+                                   family_text, missing, per_n_ratios, range_text, split_text,
+                                   untested)
 from analysis.tables.slab_micro import per_test
 from analysis.util import fmt
 
-HIT_RATE = 50  # the micro-benchmark's hit rate used for (d), or the nearest measured
+TWICE = "BM_BoxTestTwice"  # recursive/williams with the box test evaluated twice at every box
+ONCE = {"builder": "homework", "traversal": "recursive", "slab": "williams"}
 
 
 def _counts(frames: Frames) -> str:
     df = frames.get("homework_table")
     if df is None:
         return ""
-    t = df[df["family"] == "BM_Trace"]
+    t = at_homework_image(df[df["family"] == "BM_Trace"])
     r = t[t["n"] == t["n"].max()].iloc[0]
     return (f" At N = {fmt.count(r.n)} a ray makes {fmt.sig(r.box_tests_per_ray)} box tests and "
             f"{fmt.sig(r.sphere_tests_per_ray)} sphere tests.")
+
+
+def box_test_shares(frames: Frames) -> tuple[list[Result], float]:
+    """Per N: the box test's share of the trace, (T_twice − T_once) / T_once, from the paired
+    ratio T_twice / T_once over processes, with its verdict; at the Bonferroni level over N."""
+    twice = by_n(frames, "slab_test", TWICE, **ONCE)
+    once = by_n(frames, "slab_test", "BM_Trace", **ONCE)
+    ns = common_ns(twice, once) if not twice.empty else []
+    level = stats.bonferroni(max(1, len(ns)))
+    out = []
+    for n in ns:
+        r = stats.ratio_ci(twice.loc[twice["n"] == n, "seconds"],
+                           once.loc[once["n"] == n, "seconds"], level)
+        share = stats.Estimate(r.value - 1, r.lo - 1, r.hi - 1)
+        out.append((n, share, stats.verdict(share.lo, share.hi, margins.D)))
+    return out, level
 
 
 def claim_d(frames: Frames) -> Claim:
     exps = ("slab_test",)
     if frames.get("slab_test") is None:
         return untested("d", exps, "Not tested: slab_test was not run." + _counts(frames))
-    micro = per_test(frames["slab_test"])
-    micro = micro[micro["slab"] == "williams"]
-    rates = sorted(set(micro["hit_rate"]))
-    rate = min(rates, key=lambda h: (abs(h - HIT_RATE), h))
-    per = micro.loc[micro["hit_rate"] == rate, "seconds_per_test"]
-    trace = by_n(frames, "slab_test", "BM_Trace", slab="williams")
-    n = int(trace["n"].max())
-    at = trace[trace["n"] == n]
-    tests, rays = float(at["box_tests_per_ray"].median()), float(at["rays"].median())
-    sphere = float(at["sphere_tests_per_ray"].median()) if "sphere_tests_per_ray" in at else NAN
-    share = stats.ratio_ci(per * tests * rays, at["seconds"])
-    verdict = stats.verdict(share.lo, share.hi, ">", 0.5)
+    res, level = box_test_shares(frames)
+    if not res:
+        return untested("d", exps, f"Not tested: slab_test has no {TWICE} rows beside its "
+                                   "recursive/williams traces (measured before the in-situ "
+                                   "ablation existed); a share from the micro-benchmark's cost "
+                                   "per test is no bound and decides nothing." + _counts(frames))
+    verdict = stats.combine(v for _, _, v in res)
+    n, share, _ = res[-1]
+    at = by_n(frames, "slab_test", "BM_Trace", **ONCE)
+    at = at[at["n"] == n]
     conclusion = {
-        stats.SUPPORTED: "more than half: the box test is the bottleneck",
-        stats.REFUTED: "less than half: memory traffic, traversal and the sphere tests take "
-                       "the larger part",
-        stats.UNCLEAR: "its interval includes one half",
+        stats.SUPPORTED: "more than half at every N: the box test is the bottleneck",
+        stats.REFUTED: "at most half at every N: the rest of the traversal, its memory traffic "
+                       "and the sphere tests take the larger part",
+        stats.INCONCLUSIVE: "not every N is decided" if len(res) > 1
+        else "the interval includes one half",
     }[verdict]
-    sentence = (f"At N = {fmt.count(n)} a ray makes {fmt.sig(tests)} box tests and "
-                f"{fmt.sig(sphere)} sphere tests; at the micro-benchmark's "
-                f"{fmt.seconds(stats.median(per))} per test ({fmt.number(rate)}% hits) the box tests "
-                f"come to {fmt.percent_ci(share.value, share.lo, share.hi)} of the trace time, "
-                f"{conclusion}. The batch's tests are independent and in cache, so this is the "
-                f"arithmetic's share, a lower bound on its cost in place.")
-    return Claim("d", HYPOTHESES["d"], verdict, f"box-test share of trace, N = {fmt.count(n)}",
-                 share.value, share.lo, share.hi, sentence, exps, unit="share")
+    detail = f" ({split_text(res, 'more than half', margins.D)})" \
+        if verdict == stats.INCONCLUSIVE and len(res) > 1 else ""
+    spread = "" if len(res) == 1 else (
+        f"from {fmt.percent(min(e.value for _, e, _ in res))} to "
+        f"{fmt.percent(max(e.value for _, e, _ in res))} over N; ")
+    sentence = (f"In situ, the recursive traversal with the Williams box test evaluated twice at "
+                f"every box traces the same image; the box test's share of the trace, (T_twice − "
+                f"T_once) ÷ T_once paired by process, is "
+                f"{fmt.percent_ci(share.value, share.lo, share.hi)} at N = {fmt.count(n)} "
+                f"({spread}{family_text(len(res))}): {conclusion}{detail}. A ray makes "
+                f"{fmt.sig(float(at['box_tests_per_ray'].median()))} box tests there. The second "
+                f"evaluation reads its box from L1, so the extra time is the test's arithmetic in "
+                f"place, without the node's load, plus one function call per box: GCC does not "
+                f"inline the box test in this traversal. The micro-benchmark's time per test is "
+                f"context only: out of the traversal it bounds nothing.")
+    return Claim("d", HYPOTHESES["d"], verdict, f"box-test share of the trace, N = {fmt.count(n)}",
+                 share.value, share.lo, share.hi, sentence, exps, unit="share",
+                 margin=margins.D.text, level=level)
 
 
 def claim_e(frames: Frames) -> Claim:
-    c = compare(frames, "e", "slab_test", "BM_Trace", "slab", "smits", "williams", ">")
+    """The homework found Williams's test a little better, "not by enough to get excited
+    about": supported between 1.02x and 1.2x; 1.2x or more contradicts it."""
+    c = compare(frames, "e", "slab_test", "BM_Trace", "slab", "smits", "williams", margins.E)
     if isinstance(c, Claim):
         return c
     r = c.ratio
     sentence = (f"In place, Smits's branchy test traces in {fmt.ratio_ci(r.value, r.lo, r.hi)} "
-                f"the time of Williams's at N = {fmt.count(c.n)} ({range_text(c.results)}); "
-                f"{split_text(c.results, 'Williams is faster')}.")
+                f"the time of Williams's at N = {fmt.count(c.n)} ({range_text(c.results)}; "
+                f"{family_text(len(c.results))}); "
+                f"{split_text(c.results, 'Williams is a little faster', margins.E)}.")
+    if c.verdict == stats.REFUTED and all(e.lo >= margins.E.high for _, e, _ in c.results):
+        sentence += (f" That is at least {fmt.ratio(margins.E.high)}: more than the homework's "
+                     "\"not by enough to get excited about\", which this contradicts.")
     micro = per_test(frames["slab_test"])
-    ms, mw = micro[micro["slab"] == "smits"], micro[micro["slab"] == "williams"]
-    if not ms.empty and not mw.empty:
-        m = stats.ratio_ci(ms["seconds_per_test"], mw["seconds_per_test"])
-        sentence += (f" Over the micro-benchmark's batches (all hit rates) Smits takes "
+    rates = sorted(set(micro["hit_rate"]))
+    pairs = [tuple(micro.loc[(micro["slab"] == s) & (micro["hit_rate"] == h), "seconds_per_test"]
+                   for s in ("smits", "williams")) for h in rates]
+    if pairs and all(len(a) and len(b) for a, b in pairs):
+        m = stats.mean_ratio_ci(pairs)
+        sentence += (f" Over the micro-benchmark's batches (mean over hit rates, 95%) Smits takes "
                      f"{fmt.ratio_ci(m.value, m.lo, m.hi)} the time per test.")
     return Claim("e", HYPOTHESES["e"], c.verdict, f"smits ÷ williams trace, N = {fmt.count(c.n)}",
-                 r.value, r.lo, r.hi, sentence, ("slab_test",))
+                 r.value, r.lo, r.hi, sentence, ("slab_test",), margin=margins.E.text,
+                 level=c.level)
+
+
+def _non_recursive(traversals: set[str]) -> list[str]:
+    return sorted(traversals - {"recursive"}, key=lambda t: (t != "stack", t))
 
 
 def claim_f(frames: Frames) -> Claim:
-    c = compare(frames, "f", "traversal", "BM_Trace", "traversal", "stack", "recursive", "<")
-    if isinstance(c, Claim):
+    """Every non-recursive traversal against the recursive one at every N, Bonferroni over
+    traversals x N. The homework's "could be improved by writing a non-recursive algorithm"
+    holds when one of them is faster by the margin at every N."""
+    exps = ("traversal",)
+    if (c := missing(frames, "f", exps)):
         return c
-    r = c.ratio
     df = by_n(frames, "traversal", "BM_Trace")
-    at = df[df["n"] == c.n].groupby("traversal")["seconds"].median()
-    sentence = (f"The explicit-stack traversal traces in {fmt.ratio_ci(r.value, r.lo, r.hi)} the "
-                f"time of the recursive one at N = {fmt.count(c.n)} ({range_text(c.results)}); "
-                f"{split_text(c.results, 'the stack is faster')}. Fastest there: {at.idxmin()}.")
-    return Claim("f", HYPOTHESES["f"], c.verdict, f"stack ÷ recursive trace, N = {fmt.count(c.n)}",
-                 r.value, r.lo, r.hi, sentence, ("traversal",))
-
-
-def claim_g(frames: Frames) -> Claim:
-    exps = ("power_of_two",)
-    if (c := missing(frames, "g", exps)):
-        return c
-    t = by_n(frames, "power_of_two", "BM_Trace")
-    med = t.groupby("n").median(numeric_only=True)
-    pairs = [(n, n + 1) for n in med.index if kind(int(n)) == "2^k" and n + 1 in med.index]
-    if len(pairs) < 2:
-        return untested("g", exps, "Not tested: fewer than two (2^k, 2^k + 1) pairs measured.")
-    ratio = {c: np.array([med.loc[b, c] / med.loc[a, c] for a, b in pairs])
-             for c in ("box_tests_per_ray", "thin_fraction", "sah_cost")}
-    box, thin = stats.median_ci(ratio["box_tests_per_ray"]), stats.median_ci(ratio["thin_fraction"])
-    sah = stats.median_ci(ratio["sah_cost"])
-    v_box, v_thin = (stats.verdict(e.lo, e.hi, ">") for e in (box, thin))
-    verdict = stats.REFUTED if stats.REFUTED in (v_box, v_thin) else \
-        stats.SUPPORTED if v_box == v_thin == stats.SUPPORTED else stats.UNCLEAR
-    traces = [stats.ratio_ci(t.loc[t["n"] == b, "seconds"], t.loc[t["n"] == a, "seconds"])
-              for a, b in pairs]
-    slower = sum(r.lo > 1 for r in traces)
-    spine = med.loc[[b for _, b in pairs], "right_spine_length"] if "right_spine_length" in med \
-        else None
-    sentence = (f"Over {len(pairs)} pairs (2^k, 2^k + 1), k = {int(np.log2(pairs[0][0]))} to "
-                f"{int(np.log2(pairs[-1][0]))}, one sphere more gives a ray "
-                f"{fmt.ratio_ci(box.value, box.lo, box.hi)} the box tests, "
-                f"{fmt.ratio_ci(sah.value, sah.lo, sah.hi)} the SAH cost and "
-                f"{fmt.ratio_ci(thin.value, thin.lo, thin.hi)} the share of thin boxes "
-                f"(medians over k); the trace is distinguishably slower in {slower} of "
-                f"{len(pairs)} pairs.")
-    if spine is not None and (spine <= 1).all() and v_thin != stats.SUPPORTED:
-        sentence += (" At 2^k + 1 the right subtree is a single sphere, so the extra tests come "
-                     "from the extra level, not from thin boxes.")
-    return Claim("g", HYPOTHESES["g"], verdict, "thin-box share, 2^k+1 ÷ 2^k", thin.value,
-                 thin.lo, thin.hi, sentence, exps)
+    base = df[df["traversal"] == "recursive"]
+    others = _non_recursive(set(df["traversal"]))
+    if base.empty or not others:
+        return untested("f", exps, "Not tested: traversal needs the recursive traversal and a "
+                                   "non-recursive one.")
+    rows = {t: df[df["traversal"] == t] for t in others}
+    k = sum(len(common_ns(rows[t], base)) for t in others)
+    if not k:
+        return untested("f", exps, "Not tested: no N has a non-recursive and the recursive "
+                                   "traversal.")
+    level = stats.bonferroni(k)
+    results = {t: per_n_ratios(rows[t], base, margins.F, level) for t in others}
+    results = {t: r for t, r in results.items() if r}
+    per = {t: stats.combine(v for _, _, v in r) for t, r in results.items()}
+    faster = [t for t, v in per.items() if v == stats.SUPPORTED]
+    verdict = stats.SUPPORTED if faster else stats.combine(per.values())
+    shown = min(faster, key=lambda t: results[t][-1][1].value) if faster else next(iter(results))
+    parts = []
+    for t, r in results.items():
+        n, e, _ = r[-1]
+        detail = "" if per[t] == stats.SUPPORTED else \
+            f"; {split_text(r, 'faster by the margin', margins.F)}"
+        parts.append(f"{t} {fmt.ratio_ci(e.value, e.lo, e.hi)} at N = {fmt.count(n)} "
+                     f"({range_text(r)}{detail}): {per[t]}")
+    overall = {
+        stats.SUPPORTED: f"{', '.join(faster)} {'is' if len(faster) == 1 else 'are'} faster "
+                         "than the recursive traversal by the margin at every N",
+        stats.REFUTED: "no non-recursive traversal is faster by the margin at any N",
+        stats.EQUIVALENT: "every non-recursive traversal takes the recursive one's time, within "
+                          "the margin",
+        stats.INCONCLUSIVE: "no non-recursive traversal is faster by the margin at every N, and "
+                            "not every one is ruled out",
+    }[verdict]
+    n, r, _ = results[shown][-1]
+    sentence = (f"Trace time of each non-recursive traversal ÷ the recursive one "
+                f"({family_text(k)}: traversals × N): {'; '.join(parts)}. Overall: {overall}.")
+    return Claim("f", HYPOTHESES["f"], verdict, f"{shown} ÷ recursive trace, N = {fmt.count(n)}",
+                 r.value, r.lo, r.hi, sentence, exps, margin=margins.F.text, level=level)

@@ -75,9 +75,9 @@ def test_json_from_another_tool(tmp_path):
 
 def test_schema_and_profile_are_checked(tmp_path):
     data = json.loads((TINY / "partition_vs_sort.json").read_text())
-    data["context"]["bvhlab_schema"] = "2"
+    data["context"]["bvhlab_schema"] = "1"
     p = _write(tmp_path / "partition_vs_sort.json", json.dumps(data))
-    with pytest.raises(LoadError, match="bvhlab_schema"):
+    with pytest.raises(LoadError, match="bvhlab_schema is '1', expected '2'"):
         load_file(p)
     with pytest.raises(LoadError, match="profile"):
         load_file(TINY / "partition_vs_sort.json", profile="full")
@@ -96,7 +96,7 @@ def test_missing_repetition_is_named(tmp_path):
     data = json.loads((TINY / "partition_vs_sort.json").read_text())
     data["benchmarks"] = data["benchmarks"][1:]
     p = _write(tmp_path / "partition_vs_sort.json", json.dumps(data))
-    with pytest.raises(LoadError, match="2 of 3 repetitions"):
+    with pytest.raises(LoadError, match="2 of 3 repetitions in process 0"):
         load_file(p)
 
 
@@ -151,3 +151,71 @@ def test_a_file_that_is_not_text_or_cannot_be_read(tmp_path, monkeypatch):
     monkeypatch.setattr(Path, "read_text", refuse)
     with pytest.raises(ReadError, match=f"^{p}: cannot be read \\(Permission denied\\)$"):
         load_file(p)
+
+
+PROBE = {"host_started_s": 1.0, "host_wall_s": 0.1, "host_calibration_compute_ns": 1e6,
+         "host_calibration_cache_ns": 3e5, "host_calibration_memory_ns": 1e6, "host_steal_s": 0.0,
+         "host_idle_s": 0.0, "host_involuntary_switches": 0.0}
+
+
+def _two_processes(tmp_path: Path, statuses: tuple[str, str] = ("kept", "kept"),
+                   slow: tuple[int, int] | None = None) -> Path:
+    """The tiny partition_vs_sort file (two benchmarks) as two processes, each with the host
+    probe; `slow` is (process, repetition) of the repetitions, one of each benchmark, whose
+    calibration took four times the others'."""
+    data = json.loads((TINY / "partition_vs_sort.json").read_text())
+    runs = [b for b in data["benchmarks"] if b["run_type"] == "iteration"]
+    merged = []
+    for k in (0, 1):
+        for b in runs:
+            e = dict(b, bvhlab_process=k, **PROBE)
+            if slow == (k, b["repetition_index"]):
+                e["host_calibration_cache_ns"] = 4 * PROBE["host_calibration_cache_ns"]
+            merged.append(e)
+    data["benchmarks"] = merged
+    data["bvhlab_processes"] = [{"index": k, "status": s} for k, s in enumerate(statuses)]
+    return _write(tmp_path / "partition_vs_sort.json", json.dumps(data))
+
+
+def test_rows_are_indexed_by_their_file_and_process(tmp_path):
+    p = _two_processes(tmp_path)
+    df = load_file(p).frame
+    assert df.index.name == "process"
+    assert set(df.index) == {f"{p}#0", f"{p}#1"}
+    home = df[df["builder"] == "homework"]["seconds"]
+    assert home.index.name == "process" and len(home) == 6
+
+
+def test_a_disturbed_repetition_and_a_replaced_process_are_left_out_but_kept_in_host(tmp_path):
+    p = _two_processes(tmp_path, slow=(1, 2))
+    loaded = load_file(p)
+    assert len(loaded.frame) == 10
+    assert (loaded.host["left_out"] == "disturbed").sum() == 2
+    assert "left_out" not in loaded.frame.columns
+    p = _two_processes(tmp_path, statuses=("replaced", "kept"))
+    loaded = load_file(p)
+    assert set(loaded.frame.index) == {f"{p}#1"}
+    assert (loaded.host["left_out"] == "replaced").sum() == 6
+
+
+def test_a_repetition_of_an_unlisted_process_is_refused(tmp_path):
+    p = _two_processes(tmp_path)
+    data = json.loads(p.read_text())
+    data["bvhlab_processes"] = data["bvhlab_processes"][:1]
+    _write(p, json.dumps(data))
+    with pytest.raises(LoadError, match="names a process 'bvhlab_processes' does not list"):
+        load_file(p)
+
+
+def test_a_benchmark_disturbed_in_every_repetition_keeps_them_all(tmp_path):
+    """They are all it has: left out, the benchmark would be missing from the file."""
+    p = _two_processes(tmp_path)
+    data = json.loads(p.read_text())
+    for e in data["benchmarks"]:
+        if "builder:sort/" in e["run_name"]:
+            e["host_calibration_cache_ns"] = 4 * PROBE["host_calibration_cache_ns"]
+    _write(p, json.dumps(data))
+    loaded = load_file(p)
+    assert len(loaded.frame) == 12
+    assert int(loaded.host["disturbed"].sum()) == 6
+    assert (loaded.host["left_out"] == "disturbed").sum() == 0

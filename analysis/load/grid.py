@@ -5,8 +5,10 @@ A run's arguments are the experiment file's profile and, for every list the prof
 the binary's default (every registered variant, usually), which the binary records in its
 results' context as `bvhlab_args`. They hold `spheres` (the N) and value lists (`builders`,
 `cutoffs`, `slabs`, ...; field `cutoff` for `cutoffs`). `<value>_max_spheres: [L]` measures the
-configurations holding `<value>` only up to L; another `..._up_to: [L]` lets any configuration
-stop at L. Every other configuration is measured at every N.
+configurations holding `<value>` only up to L; `<list>_max_spheres: [L]`, for a value list
+`<list>` of the arguments, measures those holding any of its values but the first only up to L
+(`images`: the first size at every N); another `..._up_to: [L]` lets any configuration stop at
+L. Every other configuration is measured at every N.
 """
 from __future__ import annotations
 
@@ -31,7 +33,16 @@ def field_of(arg: str, columns: set[str]) -> str | None:
 
 
 def _limits(args: dict) -> tuple[dict[str, int], list[int]]:
-    named = {k.removesuffix(NAMED_LIMIT): int(v[0]) for k, v in args.items() if k.endswith(NAMED_LIMIT)}
+    named: dict[str, int] = {}
+    for key, limit in args.items():
+        if not key.endswith(NAMED_LIMIT):
+            continue
+        value = key.removesuffix(NAMED_LIMIT)
+        listed = args.get(value)
+        if value != SIZES and isinstance(listed, list) and len(listed) > 1:
+            named.update({str(v): int(limit[0]) for v in listed[1:]})
+        else:
+            named[value] = int(limit[0])
     anywhere = [int(v[0]) for k, v in args.items() if k.endswith(ANY_LIMIT)]
     return named, anywhere
 

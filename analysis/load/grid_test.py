@@ -57,7 +57,7 @@ def test_a_missing_n_is_named(tmp_path):
 
 
 def test_a_missing_largest_n_is_named(tmp_path):
-    gone = "BM_Trace/builder:homework/traversal:recursive/slab:williams/n:100000"
+    gone = "BM_Trace/builder:homework/traversal:recursive/slab:williams/image:512/n:100000"
     _, load = _load(tmp_path, "homework_table", _without("homework_table", lambda n: n == gone))
     with pytest.raises(LoadError, match=f"benchmark {gone} missing"):
         load()
@@ -103,6 +103,40 @@ def test_configurations_measured_only_up_to_their_limit(tmp_path, experiment, li
     whole["benchmarks"] = [b for b in data["benchmarks"] if not (other in b["run_name"] and above(b["run_name"]))]
     with pytest.raises(LoadError, match="missing"):
         _load(tmp_path, experiment, whole, grids)[1]()
+
+
+def _renamed(benchmarks: list[dict], old: str, new: str) -> list[dict]:
+    return [dict(b, name=b["name"].replace(old, new), run_name=b["run_name"].replace(old, new))
+            for b in benchmarks if old in b["run_name"]]
+
+
+def test_a_list_limit_bounds_every_value_of_the_list_but_the_first(tmp_path):
+    """`images_max_spheres: [10000]` with images 512, 256, 1024: the 256 and 1024 traces only up
+    to N = 10,000, exactly; the 512 ones (the first size) at every N."""
+    sizes = ["512", "256", "1024"]
+    grids = _grids_with(tmp_path, "homework_table", images=[int(s) for s in sizes])
+    data = _with_args(json.loads((QUICK / "homework_table.json").read_text()), images=sizes)
+    assert json.loads(data["context"]["bvhlab_args"])["images_max_spheres"] == ["10000"]
+    data["benchmarks"] += _renamed(data["benchmarks"], "/image:256/", "/image:1024/")
+    _load(tmp_path, "homework_table", data, grids)[1]()
+
+    beyond = json.loads(json.dumps(data))
+    beyond["benchmarks"] += _renamed(
+        [b for b in data["benchmarks"] if "/n:100000" in b["run_name"]], "/image:512/", "/image:1024/")
+    with pytest.raises(LoadError, match=r"image:1024/n:100000 is measured beyond the N"):
+        _load(tmp_path, "homework_table", beyond, grids)[1]()
+
+    short = json.loads(json.dumps(data))
+    short["benchmarks"] = [b for b in data["benchmarks"]
+                           if not b["run_name"].endswith("/image:1024/n:10000")]
+    with pytest.raises(LoadError, match=r"benchmark BM_Trace/.*/image:1024/n:10000 missing"):
+        _load(tmp_path, "homework_table", short, grids)[1]()
+
+    first = json.loads(json.dumps(data))
+    first["benchmarks"] = [b for b in data["benchmarks"]
+                           if not b["run_name"].endswith("/image:512/n:100000")]
+    with pytest.raises(LoadError, match=r"benchmark BM_Trace/.*/image:512/n:100000 missing"):
+        _load(tmp_path, "homework_table", first, grids)[1]()
 
 
 def test_any_configuration_may_stop_at_an_up_to_limit(tmp_path):

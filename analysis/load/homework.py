@@ -28,3 +28,15 @@ def table() -> pd.DataFrame:
                      "total_seconds": float(total), "build_text": build, "trace_text": trace,
                      "total_text": total})
     return pd.DataFrame(rows)
+
+
+# The homework does not say its image size; 512 x 512 is our assumption, the size its table is
+# reproduced at. homework_table also traces other sizes (an `image` field).
+IMAGE = 512
+
+
+def at_homework_image(df: pd.DataFrame) -> pd.DataFrame:
+    """The rows at the assumed image size: traces of IMAGE x IMAGE, and rows with no image."""
+    if "image" not in df.columns:
+        return df
+    return df[df["image"].isna() | (df["image"] == IMAGE)]

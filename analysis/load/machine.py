@@ -1,6 +1,7 @@
 """Every results file of one machine and profile, and which machine a report is made from: the
 one asked for, or, when it has no results of its own (a fresh clone elsewhere), the machine
-whose results the repository commits (results/COMMITTED)."""
+whose results the repository commits (results/COMMITTED). Beside them, the machine's replicate
+(`make replicate`), when it has one."""
 from __future__ import annotations
 
 import os
@@ -62,11 +63,11 @@ def unknown_experiment(path: Path, grids: Path | None) -> str | None:
     return None if spec.exists() else f"{path}: no experiment file {spec}; left out"
 
 
-def load_machine(results: Path, machine: str, profile: str,
-                 grids: Path | None = paths.EXPERIMENTS) -> MachineResults:
-    """Every results file of one machine and profile. A missing or empty folder is a LoadError;
-    a file of an experiment without an experiment file is left out and named in `skipped`."""
-    folder = paths.machine_dir(Path(results), machine, profile)
+def load_folder(folder: Path, machine: str, profile: str,
+                grids: Path | None = paths.EXPERIMENTS) -> MachineResults:
+    """Every results file in `folder`, of one machine and profile. A missing or empty folder is
+    a LoadError; a file of an experiment without an experiment file is left out and named in
+    `skipped`."""
     if not is_folder(folder):
         raise LoadError(f"{folder}: no such results folder")
     files = paths.experiment_files(folder)
@@ -80,6 +81,22 @@ def load_machine(results: Path, machine: str, profile: str,
         loaded = load_file(path, experiment=path.stem, profile=profile, machine=machine, grids=grids)
         out.files[loaded.experiment] = loaded
     return out
+
+
+def load_machine(results: Path, machine: str, profile: str,
+                 grids: Path | None = paths.EXPERIMENTS) -> MachineResults:
+    """Every results file of one machine and profile (load_folder)."""
+    return load_folder(paths.machine_dir(Path(results), machine, profile), machine, profile, grids)
+
+
+def load_replicate(results: Path, machine: str, profile: str,
+                   grids: Path | None = paths.EXPERIMENTS) -> MachineResults | None:
+    """The machine's replicate of this profile (results/MACHINE[/quick]/replicate/), checked as
+    the first run is; None when there is none (no folder, or no results files in it)."""
+    folder = paths.replicate_dir(Path(results), machine, profile)
+    if not is_folder(folder) or not paths.experiment_files(folder):
+        return None
+    return load_folder(folder, machine, profile, grids)
 
 
 def load_all_machines(results: Path, profile: str,

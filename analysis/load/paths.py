@@ -3,6 +3,9 @@
     results/COMMITTED                        the machine whose results the repository commits
     results/MACHINE/EXPERIMENT.json          full profile (process_times.json among them)
     results/MACHINE/quick/EXPERIMENT.json    quick profile
+    results/MACHINE/replicate/               every experiment measured again (make replicate)
+    results/MACHINE/confirm/                 insertion_cutoff measured again to confirm a tuning
+    results/MACHINE/quick/{replicate,confirm}/   the same for the quick profile
     results/MACHINE/tuned.json               the tuned cutoff, one per machine (the tools read it)
     experiments/EXPERIMENT.json              what each experiment measures
 """
@@ -18,6 +21,8 @@ QUICK = "quick"
 PROCESS_TIMES = "process_times"
 TUNED = "tuned.json"
 COMMITTED = "COMMITTED"
+REPLICATE = "replicate"
+CONFIRM = "confirm"
 # Files in a machine folder that are not benchmark results of the experiments.
 NOT_EXPERIMENTS = (TUNED, f"{PROCESS_TIMES}.json")
 
@@ -26,6 +31,17 @@ def machine_dir(results: Path, machine: str, profile: str) -> Path:
     if profile not in PROFILES:
         raise ValueError(f"profile must be one of {PROFILES}, not {profile!r}")
     return results / machine / QUICK if profile == QUICK else results / machine
+
+
+def replicate_dir(results: Path, machine: str, profile: str) -> Path:
+    """A second, later measurement of every experiment, kept apart from the first."""
+    return machine_dir(results, machine, profile) / REPLICATE
+
+
+def confirm_dir(results: Path, machine: str, profile: str) -> Path:
+    """insertion_cutoff measured again in fresh processes, to test the breakpoint the sweep
+    chose on data that did not choose it."""
+    return machine_dir(results, machine, profile) / CONFIRM
 
 
 def results_file(results: Path, machine: str, profile: str, experiment: str) -> Path:

@@ -26,4 +26,4 @@ def load_process_times(path: Path, profile: str | None = None,
             df[column] = float("nan")
     df["n"] = df["n"].astype("int64")
     df["wall_seconds"] = df["seconds"]
-    return Loaded(loaded.experiment, path, df.reset_index(drop=True), loaded.context, None)
+    return Loaded(loaded.experiment, path, df, loaded.context, None, loaded.processes, loaded.host)

@@ -3,6 +3,7 @@ Pure: nothing is written here."""
 from __future__ import annotations
 
 from analysis.claims.evaluate import evaluate
+from analysis.load import paths
 from analysis.report.claims_section import claims_section
 from analysis.report.experiments import experiments
 from analysis.report.homework_section import homework_section
@@ -11,6 +12,8 @@ from analysis.report.inputs import Inputs
 from analysis.report.method import method
 from analysis.report.part import Part
 from analysis.report.provenance import provenance
+from analysis.report.replication import replication_section
+from analysis.report.threats import threats_section
 
 TITLE = "bvhlab: a naive BVH for ray tracing spheres, measured"
 
@@ -27,6 +30,9 @@ def whose(inp: Inputs) -> list[str]:
 
 def compose(inp: Inputs) -> Part:
     claims = evaluate(inp.frames, inp.registries)
+    again = inp.replicate_frames
+    replicate = None if again is None else evaluate(again, inp.replicate_registries)
+    folder = paths.replicate_dir(inp.results, inp.machine, inp.profile)
     report = Part([f"# {TITLE}", "", *whose(inp),
                    "A reproduction of an old homework report (Mike Stark, *Efficiency Structures for "
                    "Ray-Tracing*): a complete binary tree of bounding boxes over N spheres, built by "
@@ -34,6 +40,7 @@ def compose(inp: Inputs) -> Part:
                    "below comes from a results file listed in section 6, except the homework's own "
                    "table.", ""])
     for section in (method(inp), homework_section(inp), experiments(inp, claims),
-                    claims_section(claims), images_section(inp), provenance(inp)):
+                    claims_section(claims, replicate, folder), replication_section(inp),
+                    threats_section(inp), images_section(inp), provenance(inp)):
         report.extend(section)
     return report

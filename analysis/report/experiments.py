@@ -6,6 +6,7 @@ from typing import Callable
 
 from matplotlib.figure import Figure
 
+from analysis.claims import margins
 from analysis.claims.claim import Claim
 from analysis.figures import build_modes as fig_build_modes
 from analysis.figures import insertion_cutoff as fig_insertion_cutoff
@@ -15,11 +16,13 @@ from analysis.figures import slab_insitu as fig_slab_insitu
 from analysis.figures import slab_micro as fig_slab_micro
 from analysis.figures import split_axis as fig_split_axis
 from analysis.figures import traversal as fig_traversal
-from analysis.report import beyond
+from analysis.report import beyond, statements
 from analysis.report.homework_section import NOT_RUN
 from analysis.report.inputs import Inputs
 from analysis.report.part import Part
+from analysis.report.tuned_text import current_cutoff, tuned_lines
 from analysis.tables import build_modes as table_build_modes
+from analysis.tables import build_share as table_build_share
 from analysis.tables import insertion_cutoff as table_insertion_cutoff
 from analysis.tables import partition_vs_sort as table_partition_vs_sort
 from analysis.tables import power_of_two as table_power_of_two
@@ -27,7 +30,6 @@ from analysis.tables import slab_insitu as table_slab_insitu
 from analysis.tables import slab_micro as table_slab_micro
 from analysis.tables import split_axis as table_split_axis
 from analysis.tables import traversal as table_traversal
-from analysis.util import fmt
 
 
 def _verdict(claims: dict[str, Claim], key: str) -> str:
@@ -48,7 +50,13 @@ def build_modes(inp: Inputs, claims: dict[str, Claim], part: Part) -> list[str]:
             "mode, and the page-fault share of the cold builds, 1 − warm ÷ cold. The homework "
             "table's preprocessing is the cold build.", "",
             *show(part, table_build_modes, fig_build_modes, t, fig_build_modes.figure(t),
-                  "Build time by memory mode")]
+                  "Build time by memory mode"), "",
+            "The homework found preprocessing did not dominate. The build's share of build + "
+            "trace, claim (a)'s effect, for each image size traced and each cold build (huge "
+            "pages; 4 KiB pages), judged over the homework's N as (a) is:", "",
+            part.table(table_build_share.NAME,
+                       table_build_share.markdown(table_build_share.table(df, margins.A))),
+            "", _verdict(claims, "a")]
 
 
 def partition_vs_sort(inp: Inputs, claims: dict[str, Claim], part: Part) -> list[str]:
@@ -63,22 +71,13 @@ def partition_vs_sort(inp: Inputs, claims: dict[str, Claim], part: Part) -> list
 
 def insertion_cutoff(inp: Inputs, claims: dict[str, Claim], part: Part) -> list[str]:
     t = table_insertion_cutoff.table(inp.ours.frame("insertion_cutoff"))
-    tuned = inp.tuned.get("cutoff") if inp.tuned else None
-    fig = fig_insertion_cutoff.figure(t, tuned)
+    fig = fig_insertion_cutoff.figure(t, current_cutoff(inp))
     out = ["Warm build time for each insertion-sort breakpoint, and quickselect alone on random "
            "keys so the breakpoint's effect shows apart from the rest of the build; every "
            "breakpoint builds the same tree.", "",
            *show(part, table_insertion_cutoff, fig_insertion_cutoff, t, fig,
                  "Build time against the breakpoint"), ""]
-    if inp.tuned:
-        same = ", ".join(map(str, inp.tuned.get("indistinguishable", [])))
-        out += [f"**Tuned breakpoint** (`make tune-cutoff`, tuned.json): {tuned}, over "
-                f"N = {', '.join(fmt.count(n) for n in inp.tuned.get('n', []))}; not distinguishable from it: "
-                f"{same}. Method: {inp.tuned.get('method', '?')}.", ""]
-    else:
-        out += ["**Tuned breakpoint**: not run (no tuned.json; `make tune-cutoff` writes it).",
-                ""]
-    return out + [_verdict(claims, "c")]
+    return out + tuned_lines(inp) + [_verdict(claims, "c")]
 
 
 def slab_test(inp: Inputs, claims: dict[str, Claim], part: Part) -> list[str]:
@@ -90,7 +89,9 @@ def slab_test(inp: Inputs, claims: dict[str, Claim], part: Part) -> list[str]:
             *show(part, table_slab_micro, fig_slab_micro, micro, fig_slab_micro.figure(micro, slabs),
                   "Time per box test"), "",
             "**In situ**: the homework tree traced with each box test in the recursive "
-            "traversal.", "",
+            "traversal. Claim (d) is judged from the ablation beside it: the same traversal "
+            "evaluating the Williams test twice at every box (`BM_BoxTestTwice`); the "
+            "micro-benchmark is context, not evidence for (d).", "",
             *show(part, table_slab_insitu, fig_slab_insitu, insitu,
                   fig_slab_insitu.figure(insitu, slabs), "Trace time by box test"),
             "", _verdict(claims, "d"), "", _verdict(claims, "e")]
@@ -118,9 +119,13 @@ def split_axis(inp: Inputs, claims: dict[str, Claim], part: Part) -> list[str]:
 
 def power_of_two(inp: Inputs, claims: dict[str, Claim], part: Part) -> list[str]:
     t = table_power_of_two.table(inp.ours.frame("power_of_two"))
-    return ["The homework tree at N = 2^k, 2^k + 1 and 1.5 · 2^k. *Thin boxes*: the share of "
-            "interior boxes whose longest extent is over 4 times their shortest; the *right "
-            "spine* is the path of right children from the root.", "",
+    return ["The homework tree at N = 2^k, 2^k + m and 2^(k+1), the perfect tree as deep as "
+            "every 2^k + m. *Right spine*: the path of right children from the root, where the "
+            "homework expected long thin boxes; its *aspect* is the longest over the shortest "
+            "extent of its boxes, weighted by their area. *Thin boxes*: the share of interior "
+            "boxes whose longest extent is over 4 times their shortest. Ratios are to 2^(k+1), "
+            "which without the artefact costs a ray at least as much; † marks the N claim (g) "
+            "is judged at.", "",
             *show(part, table_power_of_two, fig_power_of_two, t, fig_power_of_two.figure(t),
                   "Powers of two"), "",
             _verdict(claims, "g")]
@@ -135,6 +140,7 @@ SECTIONS: list[tuple[str, str, Callable[[Inputs, dict[str, Claim], Part], list[s
     ("Split axis: cycling against longest", "split_axis", split_axis),
     ("Powers of two", "power_of_two", power_of_two),
     *beyond.SECTIONS,
+    *statements.SECTIONS,
 ]
 
 

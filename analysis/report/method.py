@@ -1,14 +1,37 @@
 """Section 1 of the report: how everything was measured, from the results' own context."""
 from __future__ import annotations
 
+import pandas as pd
+
+from analysis.load.runner_module import runner_module
 from analysis.report.inputs import Inputs
 from analysis.report.part import Part
-from analysis.stats import RESAMPLES, SEED
+from analysis.stats import EQUIVALENCE, FASTER, LEVEL, MUCH_FASTER, RESAMPLES, SEED
+from analysis.tables import host as host_table
+
+
+def host_rule():
+    return runner_module("host_rule")
+
+
+def _pct(x: float) -> str:
+    return f"{100 * x:.3g}%"
+
+
+def _counts(values: set[int]) -> str:
+    return " to ".join(map(str, sorted({min(values), max(values)}))) if values else "?"
+
+
+def _processes(frame: pd.DataFrame) -> set[int]:
+    """How many processes ran each benchmark, from the loader's process index."""
+    return {int(g.index.get_level_values("process").nunique()) for _, g in frame.groupby("name")}
 
 
 def method(inp: Inputs) -> Part:
     c = inp.ours.context
     reps = sorted({int(r) for f in inp.ours.files.values() for r in f.frame["repetitions"]})
+    procs = {p for f in inp.ours.files.values() for p in _processes(f.frame)}
+    ran = {sum(p.get("status") == "kept" for p in f.processes) for f in inp.ours.files.values()}
     lib = c.get("library_build_type", "unknown")
     lines = [
         "## 1. Method", "",
@@ -27,19 +50,46 @@ def method(inp: Inputs) -> Part:
         "is not timed. Build modes: *cold* builds into fresh memory with huge pages, so page "
         "faults are timed (as in a fresh process); *cold4k* the same with 4 KiB pages; *warm* "
         "reuses its buffers. The homework's preprocessing is set beside our cold build.",
-        f"- **Repetitions**: {' or '.join(map(str, reps))} per benchmark, in random interleaved "
-        f"order (profile *{inp.profile}*); every figure and table shows the median, never a "
-        "single run, with its 95% order-statistic interval (distribution-free, from the "
-        "binomial; with fewer than 6 repetitions, the range of the runs); ratios and sums of "
-        f"medians carry a 95% percentile bootstrap interval (scipy, {RESAMPLES} resamples, seed "
-        f"{SEED}). With few repetitions an interval is little more than the range of the runs.",
-        "- **Verdicts**: a claim is *supported* when the whole interval of its effect lies on "
-        "the side it predicts, *refuted* when it lies on the other side, and *not "
-        "distinguishable* otherwise.",
+        f"- **Processes and repetitions**: each experiment ran as {_counts(ran)} separate "
+        f"processes of {' or '.join(map(str, reps))} repetitions of each benchmark, in random "
+        f"interleaved order (profile *{inp.profile}*); repetitions the host probe marked as "
+        f"disturbed are left out, so a benchmark kept {_counts(procs)} processes.",
+        "- **Estimates** (process-level, after Kalibera and Jones, ISMM 2013): each process "
+        "counts once, by the median of its repetitions, since the variance between processes "
+        "is real; a benchmark's value is the geometric mean of its per-process medians, with "
+        "Student's t interval on their logs (df = processes − 1, 95%). One process gives no "
+        "interval (–) and decides nothing. A ratio is paired where both benchmarks ran in the "
+        "same processes (t on the per-process log ratios), else Welch's t on the two sets of "
+        "log medians; sums, ratios of sums and means over N are taken per process when all "
+        "their benchmarks share processes, else with a percentile bootstrap over processes "
+        f"(scipy, {RESAMPLES} resamples, seed {SEED}). A table's p is that of the same t-test.",
+        "- **Verdicts**: each claim states its practical margin (e.g. *faster* = at least "
+        f"{_pct(FASTER - 1)} less time, a ratio below {1 / FASTER:.3f}; *much faster* = at least "
+        f"{MUCH_FASTER:g}×). *Supported*: the whole interval beyond the margin on the claimed "
+        "side; *equivalent within the margin*: the whole interval inside "
+        f"[1/{1 + EQUIVALENCE:g}, {1 + EQUIVALENCE:g}], the interval form of the two one-sided "
+        "tests (TOST), here with the same two-sided interval as the other verdicts, so at "
+        f"{_pct((1 - LEVEL) / 2)} rather than the 5% of a 90% interval; *refuted*: the whole "
+        "interval on the other side and not inside that band; *inconclusive* otherwise. A claim "
+        f"over k comparisons (one per N, say) takes each interval at 1 − {1 - LEVEL:.2f}/k "
+        "(Bonferroni) and is decided only if every comparison agrees (refuted if each is "
+        "refuted or equivalent).",
+    ]
+    part = Part()
+    lines += [
+        "- **The host**: this is a shared virtual machine whose speed drifts from minute to "
+        "minute. Each process is pinned to as many CPUs as it runs threads, and the "
+        "experiments' processes are interleaved in round robin, so a slow spell of the host "
+        "falls on different experiments. Around every repetition the binary times a fixed "
+        "calibration kernel and reads its CPUs' steal and idle time and its involuntary "
+        f"context switches (`cpp/bench/host_probe.h`); {host_rule().RULE_TEXT}. The table "
+        "gives, per experiment, what that left out and the spread of what counts:", "",
+        part.table(host_table.NAME, host_table.markdown(host_table.table(inp.ours.files))),
     ]
     if lib == "debug":
         lines.append("- **Google Benchmark** is Debian's libbenchmark, a *debug* build of the "
                      "library: its own bookkeeping runs unoptimised, outside the timed regions "
                      "of manually timed builds; the traces are long enough (milliseconds) for "
                      "its per-iteration overhead not to matter.")
-    return Part(lines + [""])
+    part.lines = lines + [""]
+    return part

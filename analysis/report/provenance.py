@@ -41,6 +41,13 @@ def provenance(inp: Inputs) -> Part:
         rows += [_row(f, name, machine) for name, f in sorted(res.files.items())]
     if inp.process is not None:
         rows.append(_row(inp.process, "process_times", inp.machine))
+    if inp.replicate is not None:
+        rows += [_row(f, f"{name} (replicate)", inp.machine)
+                 for name, f in sorted(inp.replicate.files.items())]
+    if inp.confirm is not None:
+        rows.append(_row(inp.confirm, "insertion_cutoff (confirmation)", inp.machine))
+    if inp.replicate_process is not None:
+        rows.append(_row(inp.replicate_process, "process_times (replicate)", inp.machine))
     if inp.tuned is not None:
         rows.append([f"`{paths.tuned_file(inp.results, inp.machine)}`", "tuned_cutoff",
                      inp.machine, str(inp.tuned.get("profile", "?")),

@@ -5,7 +5,6 @@ from __future__ import annotations
 import json
 import re
 import shutil
-import statistics
 from pathlib import Path
 
 import pytest
@@ -14,6 +13,7 @@ from matplotlib.figure import Figure
 from analysis.conftest import EXPERIMENTS, RESULTS
 from analysis.load import homework
 from analysis.report.__main__ import main as report_main
+from analysis.tables import expected
 from analysis.util import fmt
 
 PNG = b"\x89PNG\r\n\x1a\n"
@@ -66,7 +66,7 @@ def test_every_section_is_there(made):
 def test_every_figure_is_a_png(made):
     links = re.findall(r"!\[[^\]]*\]\(([^)]+)\)", made["md"])
     figures = [l for l in links if l.startswith("figures/")]
-    assert len(figures) == 14
+    assert len(figures) == 16
     for name in ("embree", "modern_trees", "threads", "break_even"):
         assert f"figures/{name}.png" in figures
     for link in links:
@@ -84,7 +84,7 @@ def test_html_is_self_contained(made):
     html = made["html"]
     assert html.startswith("<!DOCTYPE html>")
     assert 'src="figures/' not in html and 'src="../' not in html
-    assert html.count('src="data:image/png;base64,') == 14 + len(IMAGES)
+    assert html.count('src="data:image/png;base64,') == 16 + len(IMAGES)
     assert "<table>" in html
 
 
@@ -154,14 +154,15 @@ def _rows(text: str) -> dict[str, list[str]]:
 def _expected_homework_rows(results: Path) -> dict[str, list[str]]:
     rows = {fmt.count(n): [f"{b} s", f"{t} s", f"{tot} s"] for n, b, t, tot in homework.TABLE_TEXT}
     for host in ("vm", "lab"):
-        raw = _medians(results, host, "homework_table")
-        ns = sorted({int(k.split("n:")[1].split("/")[0]) for k in raw})
+        path = results / host / "quick" / "homework_table.json"
+        ns = sorted({int(k.split("n:")[1].split("/")[0]) for k in _medians(results, host, "homework_table")})
         for n in ns:
-            b = raw[f"BM_Build/builder:homework/cutoff:8/mode:cold/n:{n}/manual_time"]
-            t = raw[f"BM_Trace/builder:homework/traversal:recursive/slab:williams/n:{n}"]
-            mb, mt = statistics.median(b), statistics.median(t)
-            rows[fmt.count(n)] += [fmt.seconds_ci(mb, min(b), max(b)),
-                                   fmt.seconds_ci(mt, min(t), max(t)), fmt.seconds(mb + mt)]
+            b = expected.estimate(expected.runs(
+                path, f"BM_Build/builder:homework/cutoff:8/mode:cold/n:{n}/manual_time"))
+            t = expected.estimate(expected.runs(
+                path, f"BM_Trace/builder:homework/traversal:recursive/slab:williams/"
+                      f"image:{homework.IMAGE}/n:{n}"))
+            rows[fmt.count(n)] += [fmt.seconds_ci(*b), fmt.seconds_ci(*t), fmt.seconds(b[0] + t[0])]
         for n, *_ in homework.TABLE_TEXT:
             if n not in ns:
                 rows[fmt.count(n)] += ["not run"] * 3
@@ -172,14 +173,14 @@ def test_homework_numbers_trace_to_the_fixture(made):
     section = _section(made["md"])
     table = section.split("![")[0]
     assert _rows(table) == _expected_homework_rows(made["results"])
-    process = json.loads((made["results"] / "vm" / "quick" / "process_times.json").read_text())
-    runs = [b for b in process["benchmarks"] if b["run_type"] == "iteration"]
+    path = made["results"] / "vm" / "quick" / "process_times.json"
+    runs = [b for b in json.loads(path.read_text())["benchmarks"] if b["run_type"] == "iteration"]
     shown = _rows(section.split("### Whole-process times")[1])
     for n in sorted({int(b["run_name"].split("n:")[1]) for b in runs}):
-        wall = [b["real_time"] * SCALE[b["time_unit"]] for b in runs if b["run_name"] == f"BM_Process/n:{n}"]
+        wall = expected.runs(path, f"BM_Process/n:{n}")
         cells = shown[fmt.count(n)]
-        assert cells[0] == str(len(wall))
-        assert cells[1] == fmt.seconds_ci(statistics.median(wall), min(wall), max(wall))
+        assert cells[0] == str(sum(map(len, wall.values())))
+        assert cells[1] == fmt.seconds_ci(*expected.estimate(wall))
 
 
 def test_changing_a_fixture_changes_the_report(made, tmp_path, capsys):
@@ -188,7 +189,7 @@ def test_changing_a_fixture_changes_the_report(made, tmp_path, capsys):
     path = results / "vm" / "quick" / "homework_table.json"
     data = json.loads(path.read_text())
     for b in data["benchmarks"]:
-        if b["run_name"] == "BM_Trace/builder:homework/traversal:recursive/slab:williams/n:1000":
+        if b["run_name"] == "BM_Trace/builder:homework/traversal:recursive/slab:williams/image:512/n:1000":
             b["real_time"] *= 7.0
     path.write_text(json.dumps(data))
     out = tmp_path / "out"
@@ -213,7 +214,7 @@ def test_absent_experiments_are_not_run(made, tmp_path, capsys):
     for name in ("embree", "modern_trees", "threads", "scene_families"):
         assert f"Not run: {results / 'vm' / 'quick' / name}.json is absent." in md
     assert "**Tuned breakpoint**: not run" in md
-    assert md.count("**not tested yet**") == 4  # d, e, f, i
+    assert md.count("**not tested yet**") == 6  # d, e, f, i, k, l
     assert not (out / "figures" / "traversal.png").exists()
 
 
@@ -245,7 +246,7 @@ def _break_foreign(p: Path) -> str:
 def _break_missing(p: Path) -> str:
     f = p / "vm" / "quick" / "homework_table.json"
     data = json.loads(f.read_text())
-    gone = "BM_Trace/builder:homework/traversal:recursive/slab:williams/n:100"
+    gone = "BM_Trace/builder:homework/traversal:recursive/slab:williams/image:512/n:100"
     data["benchmarks"] = [b for b in data["benchmarks"] if b["run_name"] != gone]
     f.write_text(json.dumps(data))
     return f"{f}: benchmark {gone} missing"

@@ -1,12 +1,17 @@
-"""Statistics from repetitions, on scipy and statsmodels: intervals, tests, verdicts."""
-from analysis.stats.hypothesis_tests import ALPHA, holm, mann_whitney
-from analysis.stats.intervals import (LEVEL, RESAMPLES, SEED, Estimate, mean_ratio_ci, median,
-                                      median_ci, ratio_ci, ratio_of_sums_ci, speedup, sum_ci,
-                                      weighted_sum_ci)
+"""Process-level statistics on scipy and statsmodels: intervals, tests, verdicts."""
+from analysis.stats.hypothesis_tests import ALPHA, holm, ratio_p
+from analysis.stats.intervals import (LEVEL, RESAMPLES, SEED, Estimate, bonferroni, by_process,
+                                      mean_ratio_ci, median, median_ci, ratio_ci,
+                                      ratio_of_sums_ci, speedup, sum_ci, weighted_sum_ci)
 from analysis.stats.relative import relative
-from analysis.stats.verdicts import (REFUTED, SUPPORTED, UNCLEAR, UNTESTED, combine, verdict)
+from analysis.stats.verdicts import (BOTTLENECK, DOMINATES, EQUIVALENCE, EQUIVALENT, EXCITING,
+                                     FASTER, INCONCLUSIVE, MORE, MUCH_FASTER, OUTCOMES, REFUTED,
+                                     SUPPORTED, UNTESTED, Claimed, above, band, below, between,
+                                     combine, faster, share_above, slower, verdict)
 
-__all__ = ["ALPHA", "LEVEL", "RESAMPLES", "SEED", "Estimate", "REFUTED", "SUPPORTED", "UNCLEAR",
-           "UNTESTED", "combine", "holm", "mann_whitney", "mean_ratio_ci", "median", "median_ci",
-           "ratio_ci", "ratio_of_sums_ci", "relative", "speedup", "sum_ci", "verdict",
-           "weighted_sum_ci"]
+__all__ = ["ALPHA", "BOTTLENECK", "DOMINATES", "EQUIVALENCE", "EQUIVALENT", "EXCITING", "FASTER",
+           "INCONCLUSIVE", "LEVEL", "MORE", "MUCH_FASTER", "OUTCOMES", "REFUTED", "RESAMPLES",
+           "SEED", "SUPPORTED", "UNTESTED", "Claimed", "Estimate", "above", "band", "below",
+           "between", "bonferroni", "by_process", "combine", "faster", "holm", "mean_ratio_ci",
+           "median", "median_ci", "ratio_ci", "ratio_of_sums_ci", "ratio_p", "relative",
+           "share_above", "slower", "speedup", "sum_ci", "verdict", "weighted_sum_ci"]

@@ -8,8 +8,9 @@ from dataclasses import dataclass
 from analysis.stats.intervals import Estimate
 from analysis.util import fmt
 
-# A goal is met or missed only when its whole interval lies on one side of the limit.
-MET, MISSED, UNDECIDED, UNMEASURED = "met", "missed", "not shown (the interval crosses the goal)", "not measured"
+# A goal is met or missed only when its whole interval lies on one side of the limit; with one
+# process there is no interval (NaN) and nothing is shown.
+MET, MISSED, UNDECIDED, UNMEASURED = "met", "missed", "not shown", "not measured"
 
 
 @dataclass(frozen=True)
@@ -25,7 +26,8 @@ class Goal:
 def check(text: str, est: Estimate | None, limit: float, at_most: bool = True,
           note: str = "") -> Goal:
     """Met when the whole interval is on the goal's side of `limit`, missed when it is all on the
-    other side, undecided when it crosses the limit: a median alone decides nothing."""
+    other side, undecided when it crosses the limit or is NaN (one process): a value alone
+    decides nothing."""
     if est is None:
         return Goal(text, UNMEASURED, note=note)
     near, far = (est.hi, est.lo) if at_most else (est.lo, est.hi)
@@ -42,8 +44,12 @@ def line(g: Goal) -> str:
     box = "x" if g.status == MET else " "
     measured = "" if math.isnan(g.value) else \
         f": {fmt.ratio_ci(g.value, g.lo, g.hi)}"
+    why = ""
+    if g.status == UNDECIDED:
+        why = (" (one process: no interval)" if math.isnan(g.lo) or math.isnan(g.hi)
+               else " (the interval crosses the goal)")
     note = f" {g.note}" if g.note else ""
-    return f"- [{box}] {g.text} — **{g.status}**{measured}.{note}"
+    return f"- [{box}] {g.text} — **{g.status}**{why}{measured}.{note}"
 
 
 def checklist(goals: list[Goal]) -> str:

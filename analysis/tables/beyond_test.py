@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import json
 import math
-import statistics
 
 import pandas as pd
 import pytest
@@ -15,6 +14,7 @@ from analysis.load.benchmark_file import load_file
 from analysis.stats import goals
 from analysis.tables import break_even as table_break_even
 from analysis.tables import embree as table_embree
+from analysis.tables import expected
 from analysis.tables import modern_trees as table_modern_trees
 from analysis.tables import threads as table_threads
 
@@ -27,25 +27,28 @@ def _frame(name: str):
     return _loaded(name).frame
 
 
+def _runs(name: str, run: str) -> expected.Runs:
+    return expected.runs(QUICK / f"{name}.json", run)
+
+
 def _med(name: str, run: str) -> float:
-    data = json.loads((QUICK / f"{name}.json").read_text())
-    scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
-    return statistics.median(b["real_time"] * scale[b["time_unit"]] for b in data["benchmarks"]
-                             if b["run_type"] == "iteration" and b["run_name"] == run)
+    """The process-level estimate: the geometric mean of the per-process medians."""
+    return expected.estimate(_runs(name, run))[0]
 
 
 def test_embree_ratios_trace_to_the_fixture():
     t = table_embree.table(_frame("embree"), _frame("modern_trees"))
     n = 10000
     hw = t[(t["what"] == "build") & (t["config"] == "homework") & (t["n"] == n)].iloc[0]
-    want = _med("embree", f"BM_Build/builder:homework/n:{n}/manual_time") / \
-        _med("embree", f"BM_Build/builder:embree_medium/n:{n}/manual_time")
+    want = expected.ratio(_runs("embree", f"BM_Build/builder:homework/n:{n}/manual_time"),
+                          _runs("embree", f"BM_Build/builder:embree_medium/n:{n}/manual_time"))
     assert hw.ratio == pytest.approx(want)
-    fastest = min(_med("embree", f"BM_Trace/builder:embree_medium/traversal:{m}/slab:embree/n:{n}")
-                  for m in ("rtcIntersect1", "rtcIntersect16"))
+    modes = {m: _runs("embree", f"BM_Trace/builder:embree_medium/traversal:{m}/slab:embree/n:{n}")
+             for m in ("rtcIntersect1", "rtcIntersect16")}
+    fastest = min(modes.values(), key=lambda r: expected.estimate(r)[0])
     rec = t[(t["config"] == "homework / recursive") & (t["n"] == n)].iloc[0]
-    assert rec.ratio == pytest.approx(
-        _med("embree", f"BM_Trace/builder:homework/traversal:recursive/slab:williams/n:{n}") / fastest)
+    assert rec.ratio == pytest.approx(expected.ratio(
+        _runs("embree", f"BM_Trace/builder:homework/traversal:recursive/slab:williams/n:{n}"), fastest))
     assert rec.agreement == 1.0
     assert t["config"].str.startswith("best of modern_trees").sum() == 2
 
@@ -83,7 +86,10 @@ def test_modern_trees_table_and_ranking():
     r = t[(t["builder"] == "sah_sweep") & (t["traversal"] == "wide8_avx2") & (t["n"] == 10000)].iloc[0]
     assert r.trace == pytest.approx(
         _med("modern_trees", "BM_Trace/builder:sah_sweep/traversal:wide8_avx2/slab:williams/n:10000"))
-    assert not math.isnan(r.collapse) and r.leaf == 4
+    data = json.loads((QUICK / "modern_trees.json").read_text())
+    leaves = {b["run_name"].split("leaf:")[1].split("/")[0] for b in data["benchmarks"]
+              if b["run_name"].startswith("BM_Build/builder:sah_sweep/")}
+    assert not math.isnan(r.collapse) and [str(r.leaf)] == sorted(leaves)
     rank = table_modern_trees.ranking(t)
     assert rank.points == 4 and rank.n == 100000
     b = table_modern_trees.trees(t)
@@ -98,7 +104,8 @@ def test_thread_speedup():
     t = table_threads.table(_frame("threads"))
     r = t[(t["config"] == "homework / recursive") & (t["threads"] == 2)].iloc[0]
     base = "BM_Trace/builder:homework/traversal:recursive/slab:williams/threads:{}/n:100000/real_time"
-    assert r.speedup == pytest.approx(_med("threads", base.format(1)) / _med("threads", base.format(2)))
+    assert r.speedup == pytest.approx(expected.ratio(_runs("threads", base.format(1)),
+                                                     _runs("threads", base.format(2))))
     assert r.speedup_lo <= r.speedup <= r.speedup_hi
 
 
@@ -115,7 +122,8 @@ def test_break_even_formula_and_cases():
     g = t[(t["scene"] == "ground") & (t["builder"] == "lbvh")]
     assert g["k_star"].map(math.isinf).all()
     u = t[(t["scene"] == "uniform") & (t["builder"] == "sah_binned") & (t["n"] == 10000)].iloc[0]
-    assert u.total_16 == pytest.approx(u.build + 16 * u.trace)
+    # B + 16·T per process, so close to, not exactly, the sum of the two estimates
+    assert u.total_16 == pytest.approx(u.build + 16 * u.trace, rel=1e-3)
     assert table_break_even.k_text(0.0).startswith("0")
 
 
@@ -127,7 +135,7 @@ def test_claim_i_follows_the_numbers():
     better = (slow["family"] == "BM_Trace") & (slow["builder"] != "homework")
     slow.loc[better, "seconds"] *= 10  # no better tree traces faster anywhere
     c = claim_i({"scene_families": slow}, registries)
-    assert c.verdict == "refuted" and "no better builder traces distinguishably faster" in c.sentence
+    assert c.verdict == "refuted" and "no better builder traces at least 2.0% faster" in c.sentence
 
 
 def test_claim_i_without_break_even_names_builders_beyond_the_homework_tree():

@@ -27,8 +27,8 @@ def break_even(bx: float, tx: float, bh: float, th: float) -> float:
 
 
 def _fastest(trace: pd.DataFrame) -> tuple[str, pd.Series]:
-    med = trace.groupby("traversal")["seconds"].median()
-    trav = str(med.idxmin())
+    med = {t: stats.median(g["seconds"]) for t, g in trace.groupby("traversal")}
+    trav = str(min(med, key=lambda t: (med[t], t)))
     return trav, trace.loc[trace["traversal"] == trav, "seconds"]
 
 
@@ -37,8 +37,10 @@ def families(df: pd.DataFrame, registry: tuple[str, ...]) -> list[str]:
     return ordered(df["scene"], registry)
 
 
-def table(df: pd.DataFrame, scene_families: tuple[str, ...]) -> pd.DataFrame:
-    """scene_families: the registry, for the order of the rows."""
+def table(df: pd.DataFrame, scene_families: tuple[str, ...],
+          level: float = stats.LEVEL) -> pd.DataFrame:
+    """scene_families: the registry, for the order of the rows; level: of the trace ratio's
+    interval (a claim over many rows asks for its Bonferroni level), the others are at 95%."""
     rows = []
     for scene in families(df, scene_families):
         for n in sorted(set(df.loc[df["scene"] == scene, "n"])):
@@ -51,7 +53,7 @@ def table(df: pd.DataFrame, scene_families: tuple[str, ...]) -> pd.DataFrame:
             builders = sorted(set(build) & set(trace), key=lambda b: (b != BASELINE, b))
             for builder in builders:
                 b, (trav, t) = build[builder], trace[builder]
-                eb, et, r = stats.median_ci(b), stats.median_ci(t), stats.ratio_ci(t, th)
+                eb, et, r = stats.median_ci(b), stats.median_ci(t), stats.ratio_ci(t, th, level)
                 row = {"scene": scene, "n": int(n), "builder": builder, "traversal": trav,
                        "build": eb.value, "build_lo": eb.lo, "build_hi": eb.hi,
                        "trace": et.value, "trace_lo": et.lo, "trace_hi": et.hi,
@@ -129,18 +131,56 @@ def verdict(t: pd.DataFrame) -> str:
 def from_modern_trees(df: pd.DataFrame) -> pd.DataFrame:
     """modern_trees in this table's shape, as the uniform family. A builder with a collapse is
     two trees: "X", its build alone with the traversals of the binary tree (one ray or packets
-    at a time), and "X + collapse", the build + collapse (summed repetition by repetition) with
-    the 8-wide traversals."""
+    at a time), and "X + collapse", the build + collapse (summed repetition by repetition within
+    each process) with the 8-wide traversals. The process index is kept."""
     parts = []
     for (builder, n), b in df[df["family"] == "BM_Build"].groupby(["builder", "n"]):
         at = (df["builder"] == builder) & (df["n"] == n)
-        c = df[at & (df["family"] == "BM_Collapse")].sort_values("repetition")
+        c = df[at & (df["family"] == "BM_Collapse")].sort_values(["process", "repetition"])
         t = df[at & (df["family"] == "BM_Trace")]
         wide = t["traversal"].astype(str).str.startswith("wide")
-        if len(c) == len(b):
-            bc = b.sort_values("repetition").copy()
+        bc = b.sort_values(["process", "repetition"]).copy()
+        if len(c) == len(b) and c.index.equals(bc.index):
             bc["seconds"] = bc["seconds"].to_numpy() + c["seconds"].to_numpy()
             label = f"{builder} + collapse"
             parts += [bc.assign(builder=label), t[wide].assign(builder=label)]
         parts += [b, t[~wide]]
-    return pd.concat(parts, ignore_index=True).assign(scene="uniform")
+    return pd.concat(parts).assign(scene="uniform")
+
+
+def k_star_ci(bx: pd.Series, tx: pd.Series, bh: pd.Series, th: pd.Series,
+              level: float = stats.LEVEL) -> stats.Estimate:
+    """k* = mean(B_x − B_h) / mean(T_h − T_x) over the processes the four samples share (each
+    process's medians, paired), with Fieller's interval at `level` (t, df = P − 1), clipped at 0
+    as break_even() is. inf (and an interval of inf) when x traces distinguishably slower; a NaN
+    interval when the trace saving is not distinguishable from none (the interval is unbounded)
+    or fewer than two processes are shared."""
+    import numpy as np
+    from scipy import stats as sps
+
+    from analysis.stats.process_level import process_medians
+
+    m = [process_medians(s) for s in (bx, tx, bh, th)]
+    common = m[0].index
+    for x in m[1:]:
+        common = common.intersection(x.index)
+    u = m[0][common].to_numpy() - m[2][common].to_numpy()
+    v = m[3][common].to_numpy() - m[1][common].to_numpy()
+    if len(common) == 0:
+        return stats.Estimate(math.nan, math.nan, math.nan)
+    ub, vb = float(u.mean()), float(v.mean())
+    point = math.inf if vb <= 0 else max(0.0, ub / vb)
+    if len(common) < 2:
+        return stats.Estimate(point, math.nan, math.nan)
+    n = len(common)
+    cov = np.cov(np.vstack([u, v]), ddof=1) / n
+    t2 = float(sps.t.ppf(0.5 + level / 2, n - 1)) ** 2
+    a = vb * vb - t2 * cov[1, 1]
+    if a <= 0:
+        return stats.Estimate(point, math.nan, math.nan)
+    if vb < 0:
+        return stats.Estimate(math.inf, math.inf, math.inf)
+    b = ub * vb - t2 * cov[0, 1]
+    c = ub * ub - t2 * cov[0, 0]
+    root = math.sqrt(max(0.0, b * b - a * c))
+    return stats.Estimate(point, max(0.0, (b - root) / a), max(0.0, (b + root) / a))

@@ -28,11 +28,11 @@ def _sel(df: pd.DataFrame, family: str, **where: object) -> pd.DataFrame:
 def _row(what: str, n: int, config: str, source: str, v: pd.Series, base: pd.Series,
          base_name: str, agreement: float = np.nan, extra: pd.Series | None = None,
          sah: float = np.nan) -> dict:
-    m = stats.median_ci(v if extra is None else v.to_numpy() + np.median(extra))
+    m = stats.median_ci(v) if extra is None else stats.sum_ci(v, extra)
     if extra is None:
         r = stats.ratio_ci(v, base)
     else:
-        r = stats.ratio_of_sums_ci(v, extra, base, np.zeros(len(base)))
+        r = stats.ratio_of_sums_ci(v, extra, base)
     return {"what": what, "n": int(n), "config": config, "source": source, "median": m.value,
             "lo": m.lo, "hi": m.hi, "base": base_name, "ratio": r.value, "ratio_lo": r.lo,
             "ratio_hi": r.hi, "agreement": agreement, "sah": sah}
@@ -41,7 +41,8 @@ def _row(what: str, n: int, config: str, source: str, v: pd.Series, base: pd.Ser
 def fastest_embree(embree: pd.DataFrame, n: int) -> tuple[str, pd.Series]:
     tr = _sel(embree, "BM_Trace", n=n)
     tr = tr[tr["builder"].str.startswith("embree")]
-    mode = tr.groupby("traversal")["seconds"].median().idxmin()
+    med = {t: stats.median(g["seconds"]) for t, g in tr.groupby("traversal")}
+    mode = min(med, key=lambda t: (med[t], t))
     return str(mode), tr.loc[tr["traversal"] == mode, "seconds"]
 
 
@@ -75,8 +76,8 @@ def best_modern(modern: pd.DataFrame, n: int) -> tuple[str, pd.Series] | None:
     tr = tr[tr["builder"] != "homework"]
     if tr.empty:
         return None
-    med = tr.groupby(["builder", "traversal"])["seconds"].median()
-    b, t = med.idxmin()
+    med = {k: stats.median(g["seconds"]) for k, g in tr.groupby(["builder", "traversal"])}
+    b, t = min(med, key=lambda k: (med[k], k))
     return f"{b} / {t}", tr.loc[(tr["builder"] == b) & (tr["traversal"] == t), "seconds"]
 
 

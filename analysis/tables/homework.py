@@ -15,7 +15,7 @@ BUILD_MODE = "cold"  # the homework's preprocessing met fresh memory, as a whole
 def machine_rows(df: pd.DataFrame, machine: str) -> pd.DataFrame:
     """Our homework_table rows -> one row per N: medians and intervals of build and trace."""
     build = df[(df["family"] == "BM_Build") & (df["mode"] == BUILD_MODE)]
-    trace = df[df["family"] == "BM_Trace"]
+    trace = homework.at_homework_image(df[df["family"] == "BM_Trace"])
     rows = []
     for n in sorted(set(build["n"]) & set(trace["n"])):
         b = stats.median_ci(build.loc[build["n"] == n, "seconds"])

@@ -24,7 +24,10 @@ def table(process: pd.DataFrame, bench: pd.DataFrame | None) -> pd.DataFrame:
             if vals.empty:
                 row.update({col: float("nan"), f"{col}_lo": float("nan"), f"{col}_hi": float("nan")})
                 continue
-            e = stats.median_ci(vals)
+            # /usr/bin/time rounds a short sys time to 0, which has no log: then the plain
+            # median, without an interval.
+            e = stats.median_ci(vals) if (vals > 0).all() else \
+                stats.Estimate(float(vals.median()), float("nan"), float("nan"))
             row.update({col: e.value, f"{col}_lo": e.lo, f"{col}_hi": e.hi})
         match = ours[ours["n"] == n]
         row["bench_seconds"] = float(match["total_seconds"].iloc[0]) if not match.empty else float("nan")

@@ -47,6 +47,8 @@ def seconds_ci(value: float, lo: float, hi: float, digits: int = 3) -> str:
 
 
 def _ratio_text(x: float, near_one: bool, digits: int) -> str:
+    if math.isnan(x):
+        return "–"
     return f"{x:.{digits}f}" if near_one else sig(x, digits)
 
 

@@ -7,6 +7,10 @@
 
 namespace bvhlab::bench {
 
+/* The experiment's name as this build's results give it: with the suffix of a copy of the
+   library built with other flags (bench_homework_table_o2's "_o2", experiments/o2/). */
+std::string experiment_name(std::string_view experiment);
+
 /* Adds the context keys to Google Benchmark's JSON "context" object. */
 void add_context(std::string_view experiment);
 

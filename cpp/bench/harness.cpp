@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "context.h"
+#include "host_probe.h"
 #include "progress_reporter.h"
 
 namespace bvhlab::bench {
@@ -35,10 +36,11 @@ benchmark::internal::Benchmark* add_benchmark(const std::string& name,
 int run_experiment(int argc, char** argv, std::string_view experiment, RegisterFn register_all) {
   const std::size_t repetitions = repetitions_flag(argc, argv);
   ExperimentArgs args(argc, argv);
-  add_context(experiment);
-  std::fprintf(stderr, "%.*s: verifying every variant before timing\n", int(experiment.size()),
-               experiment.data());
+  const std::string name = experiment_name(experiment);
+  add_context(name);
+  std::fprintf(stderr, "%s: verifying every variant before timing\n", name.c_str());
   register_all(args);
+  run_calibration();  // its rings made and paged in before the first repetition's probe
   ProgressReporter reporter(repetitions);
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();

@@ -1,11 +1,17 @@
 #include "progress_reporter.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <utility>
 
+#include "host_probe.h"
+
 namespace bvhlab::bench {
 
-void RepetitionCounter::add(const std::string& benchmark) { done_.emplace(benchmark, 0); }
+void RepetitionCounter::add(const std::string& benchmark) {
+  done_.emplace(benchmark, 0);
+}
 
 void RepetitionCounter::finish_running() {
   const std::size_t done = ++done_[running_->benchmark];
@@ -47,6 +53,35 @@ void print_progress() {
   std::fflush(stderr);
 }
 
+const auto process_start = std::chrono::steady_clock::now();
+
+double seconds_since_start() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - process_start).count();
+}
+
+/* The host's part in the repetition that just ended, as counters of its own (names starting
+   host_), after its timed loop: they cost the measurement nothing. The calibration is the
+   lesser of the runs just before and just after the repetition: high only when the host was
+   slow on both sides of it, not for a spike of a millisecond in one of them. */
+void record_host(benchmark::State& state, double started, const HostSample& before,
+                 const Calibration& before_calibration) {
+  const double wall = seconds_since_start() - started;
+  const HostSample after = sample_host();
+  const Calibration after_calibration = run_calibration();
+  state.counters["host_started_s"] = started;
+  state.counters["host_wall_s"] = wall;
+  state.counters["host_calibration_compute_ns"] =
+      std::min(before_calibration.compute_ns, after_calibration.compute_ns);
+  state.counters["host_calibration_cache_ns"] =
+      std::min(before_calibration.cache_ns, after_calibration.cache_ns);
+  state.counters["host_calibration_memory_ns"] =
+      std::min(before_calibration.memory_ns, after_calibration.memory_ns);
+  state.counters["host_steal_s"] = after.steal_seconds - before.steal_seconds;
+  state.counters["host_idle_s"] = after.idle_seconds - before.idle_seconds;
+  state.counters["host_involuntary_switches"] =
+      double(after.involuntary_switches - before.involuntary_switches);
+}
+
 }  // namespace
 
 std::function<void(benchmark::State&)> counted(const std::string& name,
@@ -57,7 +92,11 @@ std::function<void(benchmark::State&)> counted(const std::string& name,
     if (state.thread_index() == 0 && counter().starting(name, state.max_iterations)) {
       print_progress();
     }
+    const Calibration before_calibration = run_calibration();
+    const double started = seconds_since_start();
+    const HostSample before = sample_host();
     body(state);
+    if (state.thread_index() == 0) record_host(state, started, before, before_calibration);
   };
 }
 
@@ -82,7 +121,8 @@ void ProgressReporter::ReportRuns(const std::vector<Run>& runs) {
     if (run.run_type == Run::RT_Iteration) ++repetitions[run.run_name.function_name];
   }
   bool changed = false;
-  for (const auto& [name, count] : repetitions) changed = counter().reported(name, count) || changed;
+  for (const auto& [name, count] : repetitions)
+    changed = counter().reported(name, count) || changed;
   if (changed) print_progress();
 }
 

@@ -1,5 +1,10 @@
 #include "timed.h"
 
+#include <algorithm>
+#include <cmath>
+
+#include <vector>
+
 #include "args.h"
 #include "bvhlab/util/parallel.h"
 #include "harness.h"
@@ -25,20 +30,34 @@ void preprocess(const Scene& scene, const BuilderInfo& builder, const BuildConfi
                [&](std::size_t i) { leaf_spheres[i] = spheres[slots[i].prim()]; });
 }
 
+/* Seconds of `batch` cold builds, each into fresh buffers, read by one clock span; the buffers
+   are made empty before it and freed after it, untimed. */
 template <template <class> class Buf>
-double build_once(const Scene& scene, const BuilderInfo& builder, const BuildConfig& config) {
+double cold_builds(const Scene& scene, const BuilderInfo& builder, const BuildConfig& config,
+                   std::size_t batch) {
   const std::size_t n = scene.spheres.size();
-  Buf<Node> slots;
-  Buf<Sphere> leaf_spheres;
+  std::vector<Buf<Node>> slots(batch);
+  std::vector<Buf<Sphere>> leaf_spheres(batch);
   const double seconds = seconds_of([&] {
-    slots.resize(n);
-    leaf_spheres.resize(n);
-    preprocess(scene, builder, config, slots, leaf_spheres);
+    for (std::size_t b = 0; b < batch; ++b) {
+      slots[b].resize(n);
+      leaf_spheres[b].resize(n);
+      preprocess(scene, builder, config, slots[b], leaf_spheres[b]);
+      benchmark::DoNotOptimize(slots[b].data());
+      benchmark::DoNotOptimize(leaf_spheres[b].data());
+    }
+    benchmark::ClobberMemory();
   });
-  benchmark::DoNotOptimize(slots.data());
-  benchmark::DoNotOptimize(leaf_spheres.data());
-  benchmark::ClobberMemory();
   return seconds;  // the buffers are freed here, after the clock stopped
+}
+
+/* How many builds one clock reading spans: enough for 10 us, so that the clock's own cost
+   (some 20 ns a reading here) is not what a build of a few spheres measures. */
+std::size_t builds_per_reading(const Scene& scene, const BuilderInfo& builder,
+                               const BuildConfig& config) {
+  constexpr double kSpan = 10e-6;
+  const double one = cold_builds<Buffer>(scene, builder, config, 1);
+  return std::size_t(std::clamp(std::ceil(kSpan / std::max(one, 1e-9)), 1.0, 10000.0));
 }
 
 }  // namespace
@@ -48,24 +67,31 @@ void time_build(benchmark::State& state, uint64_t n, const BuilderInfo& builder,
   const Scene& scene = scene_of(n, family);
   Buffer<Node> slots(n);
   Buffer<Sphere> leaf_spheres(n);
+  const std::size_t batch = builds_per_reading(scene, builder, config);
   for (auto _ : state) {
+    double seconds = 0;
     switch (mode) {
       case BuildMode::cold:
-        state.SetIterationTime(build_once<Buffer>(scene, builder, config));
+        seconds = cold_builds<Buffer>(scene, builder, config, batch);
         break;
       case BuildMode::cold4k:
-        state.SetIterationTime(build_once<SmallPageBuffer>(scene, builder, config));
+        seconds = cold_builds<SmallPageBuffer>(scene, builder, config, batch);
         break;
       case BuildMode::warm:
-        state.SetIterationTime(
-            seconds_of([&] { preprocess(scene, builder, config, slots, leaf_spheres); }));
-        benchmark::DoNotOptimize(slots.data());
-        benchmark::DoNotOptimize(leaf_spheres.data());
-        benchmark::ClobberMemory();
+        seconds = seconds_of([&] {
+          for (std::size_t b = 0; b < batch; ++b) {
+            preprocess(scene, builder, config, slots, leaf_spheres);
+            benchmark::DoNotOptimize(slots.data());
+            benchmark::DoNotOptimize(leaf_spheres.data());
+            benchmark::ClobberMemory();
+          }
+        });
         break;
     }
+    state.SetIterationTime(seconds / double(batch));
   }
   state.counters["n"] = double(n);
+  state.counters["builds_per_reading"] = double(batch);
 }
 
 void time_bvh_build(benchmark::State& state, uint64_t n, const BvhBuilderInfo& builder,
@@ -88,7 +114,11 @@ void time_bvh_build(benchmark::State& state, uint64_t n, const BvhBuilderInfo& b
 
 void time_trace(benchmark::State& state, const TreeView& tree, const Traversal& traversal,
                 int threads) {
-  const Camera camera;
+  time_trace(state, tree, traversal, Camera{}, threads);
+}
+
+void time_trace(benchmark::State& state, const TreeView& tree, const Traversal& traversal,
+                const Camera& camera, int threads) {
   time_frames(state, camera,
               [&](const Camera& c) { return trace_frame(tree, c, traversal, threads); });
   state.counters["rays"] = double(camera.width) * camera.height;
@@ -96,9 +126,10 @@ void time_trace(benchmark::State& state, const TreeView& tree, const Traversal& 
                                        benchmark::Counter::kIsIterationInvariantRate};
 }
 
-TreeCounters tree_counters(const Prepared& prepared, const Traversal& traversal) {
+TreeCounters tree_counters(const Prepared& prepared, const Traversal& traversal,
+                           const Camera& camera) {
   FrameCost cost;
-  const Frame frame = trace_frame_counted(prepared.view(), Camera{}, traversal, cost);
+  const Frame frame = trace_frame_counted(prepared.view(), camera, traversal, cost);
   const double rays = double(frame.hits.size());
   const uint64_t n = prepared.tree.leaf_count();
   return {double(2 * n - 1),

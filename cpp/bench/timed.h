@@ -41,15 +41,19 @@ void time_frames(benchmark::State& state, const Camera& camera, Trace trace) {
 }
 
 /* Times tracing the whole image (trace_frame: making the primary batch and tracing it) through
-   any registered traversal of the tree's kind. */
+   any registered traversal of the tree's kind, with the default camera or the one given. */
 void time_trace(benchmark::State& state, const TreeView& tree, const Traversal& traversal,
                 int threads = 1);
+void time_trace(benchmark::State& state, const TreeView& tree, const Traversal& traversal,
+                const Camera& camera, int threads = 1);
 
-/* The tree's shape and its cost per ray, as benchmark counters (measured once, untimed). */
+/* The tree's shape and its cost per ray over the camera's image, as benchmark counters
+   (measured once, untimed). */
 struct TreeCounters {
   double nodes, depth, bytes, box_tests_per_ray, sphere_tests_per_ray, nodes_visited_per_ray;
 };
-TreeCounters tree_counters(const Prepared& prepared, const Traversal& traversal);
+TreeCounters tree_counters(const Prepared& prepared, const Traversal& traversal,
+                           const Camera& camera = {});
 void set_counters(benchmark::State& state, const TreeCounters& c);
 
 /* "BM_Base/key:value/key:value": names the analysis parses into columns. */

@@ -2,6 +2,7 @@
 
 #include <array>
 
+#include "bvhlab/homework/node.h"
 #include "bvhlab/util/registry.h"
 
 namespace bvhlab {
@@ -18,6 +19,12 @@ constexpr std::array kBvhBuilders{
     BvhBuilderInfo{"lbvh",
                    "LBVH (Karras 2012): 30-bit Morton codes, split at the highest differing bit",
                    build_lbvh, 16},
+    // Named apart from the homework builder ("homework"), whose tree it is. Its scratch: the
+    // implicit tree's slots (homework/node.h).
+    BvhBuilderInfo{"homework_bvh",
+                   "the homework builder's tree (median splits, axes cycling x, y, z, one sphere "
+                   "a leaf) as a Bvh",
+                   build_homework_bvh, sizeof(Node), 1},
 };
 
 }  // namespace

@@ -47,7 +47,8 @@ struct BvhConfig {
      doubles the node count and traces slower here (30 MB instead of 12 MB of nodes at 10^6).
      Eight by default: a packet (packet.h) tests a leaf's spheres a SIMD step each, so fewer,
      fuller leaves trace faster (at 10^6, 31 ms against 36 ms with four), and Embree's cost model
-     charges a block of up to eight spheres once (bvh/wide/quality.h). */
+     charges a block of up to eight spheres once (bvh/wide/quality.h). A builder that fixes its
+     leaves (BvhBuilderInfo::fixed_leaf_size) ignores it. */
   uint32_t max_leaf_size = 8;
   /* Centroid bins per axis of the binned SAH builder (8 to 32); the others ignore it. */
   uint32_t bins = 16;
@@ -65,9 +66,12 @@ struct BvhBuilderInfo {
   /* The builder's working memory a primitive at its peak, beside its input and its Bvh: what a
      memory estimate made before building must allow for. */
   uint32_t scratch_bytes_per_prim;
+  /* The size of every leaf where the builder fixes it, whatever BvhConfig::max_leaf_size says
+     (the homework's tree: 1); 0 where max_leaf_size bounds the leaves. */
+  uint32_t fixed_leaf_size = 0;
 };
 
-/* sah_binned, sah_sweep, lbvh. */
+/* sah_binned, sah_sweep, lbvh, homework_bvh. */
 std::span<const BvhBuilderInfo> bvh_builders();
 /* The builder with this name, or nullptr. */
 const BvhBuilderInfo* find_bvh_builder(std::string_view name);
@@ -76,5 +80,9 @@ const BvhBuilderInfo* find_bvh_builder(std::string_view name);
 Bvh build_sah_binned(std::span<const Aabb> boxes, const BvhConfig& config);
 Bvh build_sah_sweep(std::span<const Aabb> boxes, const BvhConfig& config);
 Bvh build_lbvh(std::span<const Aabb> boxes, const BvhConfig& config);
+/* The homework builder's tree (homework/build.h's "homework": quickselect median splits, cutoff
+   8, axes cycling x, y, z; one primitive a leaf) converted to a Bvh (homework_bvh.h), so that the
+   explicit BVHs' traversals trace it too. Ignores the config. */
+Bvh build_homework_bvh(std::span<const Aabb> boxes, const BvhConfig& config);
 
 }  // namespace bvhlab

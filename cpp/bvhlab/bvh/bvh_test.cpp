@@ -30,8 +30,8 @@ TEST_P(BvhBuilders, EveryTreeIsValid) {
 }
 
 TEST(BvhBuilders, RegistryNamesThem) {
-  ASSERT_EQ(bvh_builders().size(), 3u);
-  for (const char* name : {"sah_binned", "sah_sweep", "lbvh"})
+  ASSERT_EQ(bvh_builders().size(), 4u);
+  for (const char* name : {"sah_binned", "sah_sweep", "lbvh", "homework_bvh"})
     EXPECT_NE(find_bvh_builder(name), nullptr) << name;
   EXPECT_EQ(find_bvh_builder("homework"), nullptr);
 }
@@ -76,13 +76,20 @@ TEST(BvhBuilders, EmptyInputGivesEmptyTree) {
   }
 }
 
-// Every node of at most max_leaf_size primitives is a leaf: each leaf's parent has more.
+// Every node of at most max_leaf_size primitives is a leaf: each leaf's parent has more. Where
+// the builder fixes its leaves, every leaf has that size.
 TEST(BvhBuilders, LeavesAreAsLargeAsAllowed) {
   const std::vector<Aabb> boxes = test::sphere_boxes(make_uniform_scene(4096).spheres);
   for (const BvhBuilderInfo& b : bvh_builders()) {
     EXPECT_EQ(b.build(boxes, {1, 16}).nodes.size(), 2 * boxes.size() - 1) << b.name;
     const Bvh bvh = b.build(boxes, {4, 16});
     for (const BvhNode& n : bvh.nodes) {
+      if (b.fixed_leaf_size != 0) {
+        if (n.is_leaf()) {
+          ASSERT_EQ(n.count, b.fixed_leaf_size) << b.name;
+        }
+        continue;
+      }
       if (n.is_leaf()) continue;
       const BvhNode &l = bvh.nodes[n.first], &r = bvh.nodes[n.first + 1];
       const auto size = [&](const BvhNode& c) { return c.is_leaf() ? c.count : 5u; };

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "bvhlab/bvh/homework_bvh.h"
 #include "bvhlab/geom/rng.h"
 #include "bvhlab/homework/quality.h"
 
@@ -109,29 +110,9 @@ BvhQuality bvh_quality(const Bvh& bvh, std::span<const Sphere> spheres, uint32_t
 }
 
 Bvh bvh_of_complete_tree(std::span<const Node> nodes, std::span<const Sphere> leaf_spheres) {
-  Bvh bvh;
-  const uint32_t n = uint32_t(nodes.size());
-  if (n == 0) return bvh;
-  for (const Node& node : nodes) bvh.prim_ids.push_back(node.prim());
-  struct Task {
-    uint32_t node, first, n;
-  };
-  std::vector<Task> tasks{{0, 0, n}};
-  bvh.nodes.resize(1);
-  while (!tasks.empty()) {
-    const Task t = tasks.back();
-    tasks.pop_back();
-    if (t.n == 1) {
-      bvh.nodes[t.node] = {bounds(leaf_spheres[t.first]), t.first, 1};
-      continue;
-    }
-    const uint32_t child = uint32_t(bvh.nodes.size()), left = left_size(t.n);
-    bvh.nodes[t.node] = {nodes[root_of(t.first, t.n)].box, child, 0};
-    bvh.nodes.resize(child + 2);
-    tasks.push_back({child + 1, t.first + left, t.n - left});
-    tasks.push_back({child, t.first, left});
-  }
-  return bvh;
+  std::vector<Aabb> boxes(nodes.size());  // in scene order, as a builder's input
+  for (std::size_t i = 0; i < nodes.size(); ++i) boxes[nodes[i].prim()] = bounds(leaf_spheres[i]);
+  return bvh_of_complete_tree(nodes, std::span<const Aabb>(boxes));
 }
 
 }  // namespace bvhlab

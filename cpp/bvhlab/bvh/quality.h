@@ -38,7 +38,8 @@ BvhQuality bvh_quality(const Bvh& bvh, std::span<const Sphere> spheres,
                        uint32_t epo_samples = 1u << 16, uint64_t seed = 1);
 
 /* The homework's complete tree (node.h) as a Bvh of one sphere a leaf, so that it is measured the
-   same way; leaf_spheres as spheres_in_leaf_order gives them. */
+   same way (homework_bvh.h's, each leaf's box its sphere's); leaf_spheres as
+   spheres_in_leaf_order gives them. */
 Bvh bvh_of_complete_tree(std::span<const Node> nodes, std::span<const Sphere> leaf_spheres);
 
 }  // namespace bvhlab

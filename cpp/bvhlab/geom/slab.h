@@ -7,7 +7,7 @@
 // so that a NaN leaves the interval as it was (the ray runs inside the slab), given RayInv's
 // single sign for zero. Adding a variant: a struct here, its type in Slabs below (which every
 // homework traversal, the box-test tests and the slab_test experiment take it from), and, if it
-// needs one, a test of its own in slab_test.cpp.
+// needs one, a test of its own in slab_test.cpp. SlabTwice, at the end, is an instrument.
 
 #include <immintrin.h>
 
@@ -135,5 +135,23 @@ struct SlabSimd {
 /* Every box test, the homework's first: the registry of box tests (trace/traversals.cpp makes each
    homework traversal with each of them). */
 using Slabs = std::tuple<SlabWilliams, SlabSmits, SlabMinMax, SlabMinMaxRobust, SlabSimd>;
+
+/* An instrument, not a box test: Slab's test evaluated twice, answering exactly as Slab. Traced
+   in Slab's place (trace/traversals.h's box_test_twice_traversal) it adds each box test's own
+   cost once more, in situ: the extra time is what the box test costs where it runs. The second
+   reads the box through a pointer the compiler cannot see through, so it cannot merge the two,
+   and both decide the answer, so it cannot drop either. It has no kName and is not in Slabs:
+   it is never one of the box tests. */
+template <class Slab>
+struct SlabTwice {
+  static float entry(const Aabb& box, const RayInv& r, float tmin, float tmax) {
+    const float first = Slab::entry(box, r, tmin, tmax);
+    const Aabb* again = &box;
+    asm volatile("" : "+r"(again));
+    const float second = Slab::entry(*again, r, tmin, tmax);
+    // The two are equal bit for bit (the same arithmetic on the same box): this is `first`.
+    return first == second ? first : second;
+  }
+};
 
 }  // namespace bvhlab

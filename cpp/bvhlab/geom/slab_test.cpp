@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include "bvhlab/geom/reference.h"
@@ -189,6 +191,78 @@ TYPED_TEST(SlabTest, MatchesReferenceOnRandomRays) {
   EXPECT_LE(ill_conditioned, kRays / 10000);
   std::printf("slab %s random: %d of %d rays ill-conditioned\n", TypeParam::kName, ill_conditioned,
               kRays);
+}
+
+/* SlabTwice of every box test must answer as the test itself, bit for bit: it times the box test
+   in situ only if the traversal it is put in goes exactly where the test's own goes. */
+template <class Slab>
+class SlabTwiceTest : public testing::Test {};
+TYPED_TEST_SUITE(SlabTwiceTest, AllSlabs);
+
+/* Ray-box pairs of every kind the tests above draw: exact touches of faces, edges and corners,
+   signed zeros, origins on face planes, cut intervals, and random floats. */
+std::vector<std::pair<Aabb, Ray>> edge_and_random_pairs() {
+  std::vector<std::pair<Aabb, Ray>> pairs;
+  SplitMix64 rng(23);
+  const float dirs[] = {-2, -1, -0.5f, -0.0f, 0.0f, 0.5f, 1, 2};
+  const auto pick = [&](int lo, int n) { return float(int(rng.next() % n) + lo); };
+  for (int i = 0; i < 100000; ++i) {
+    Aabb box;
+    for (int a = 0; a < 3; ++a) {
+      box.lo[a] = pick(-2, 4);
+      box.hi[a] = box.lo[a] + pick(0, 4);
+    }
+    Ray ray{{pick(-6, 13) * 0.5f, pick(-6, 13) * 0.5f, pick(-6, 13) * 0.5f},
+            {dirs[rng.next() % 8], dirs[rng.next() % 8], dirs[rng.next() % 8]}};
+    if (rng.next() % 4 == 0) ray.tmin = pick(0, 8) * 0.25f;
+    if (rng.next() % 4 == 0) ray.tmax = pick(0, 16) * 0.25f;
+    pairs.push_back({box, ray});
+  }
+  for (int i = 0; i < 100000; ++i) {
+    const Vec3 a = test::uniform_point(rng, -2, 2), b = test::uniform_point(rng, -2, 2);
+    const Aabb box{{std::min(a.x, b.x), std::min(a.y, b.y), std::min(a.z, b.z)},
+                   {std::max(a.x, b.x), std::max(a.y, b.y), std::max(a.z, b.z)}};
+    Ray ray{test::uniform_point(rng, -4, 4), test::random_direction(rng)};
+    const int axis = int(rng.next() % 3);
+    if (i % 8 == 0) ray.dir[axis] = (i & 8) != 0 ? -0.0f : 0.0f;
+    if (i % 5 == 0) ray.origin[axis] = (i & 16) != 0 ? box.lo[axis] : box.hi[axis];
+    if (i % 7 == 0) ray.tmax = test::uniform(rng, 0, 4);
+    pairs.push_back({box, ray});
+  }
+  return pairs;
+}
+
+TYPED_TEST(SlabTwiceTest, AnswersAsItsBoxTestBitForBit) {
+  const std::vector<std::pair<Aabb, Ray>> pairs = edge_and_random_pairs();
+  int hits = 0;
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    const auto& [box, ray] = pairs[i];
+    const RayInv inv(ray);
+    const float once = TypeParam::entry(box, inv, ray.tmin, ray.tmax);
+    const float twice = SlabTwice<TypeParam>::entry(box, inv, ray.tmin, ray.tmax);
+    ASSERT_EQ(std::bit_cast<uint32_t>(twice), std::bit_cast<uint32_t>(once)) << "pair " << i;
+    hits += once != kInf;
+  }
+  EXPECT_GT(hits, int(pairs.size()) / 50);  // hits and misses both
+  EXPECT_LT(hits, int(pairs.size()) * 19 / 20);
+}
+
+/* A box test that counts its calls, to see SlabTwice make two. */
+struct CountingSlab {
+  static inline int calls = 0;
+  static float entry(const Aabb& box, const RayInv& r, float tmin, float tmax) {
+    ++calls;
+    return SlabWilliams::entry(box, r, tmin, tmax);
+  }
+};
+
+TEST(SlabTwice, EvaluatesItsBoxTestTwice) {
+  const RayInv ray(Ray{{0, 1.5f, 1.5f}, {1, 0, 0}});
+  CountingSlab::calls = 0;
+  EXPECT_EQ(SlabTwice<CountingSlab>::entry(kUnitBox, ray, 0, kInf), 1.0f);
+  EXPECT_EQ(CountingSlab::calls, 2);
+  EXPECT_EQ(SlabTwice<CountingSlab>::entry(kUnitBox, ray, 0, 0.5f), kInf);
+  EXPECT_EQ(CountingSlab::calls, 4);
 }
 
 }  // namespace

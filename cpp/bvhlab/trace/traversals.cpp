@@ -211,4 +211,21 @@ bool takes_slab(std::string_view traversal) {
   return t != nullptr && t->takes_slab;
 }
 
+const Traversal& box_test_twice_traversal() {
+  // Its box test is fixed, as a BVH line's is: takes_slab is false.
+  using Twice = Recursive<SlabTwice<SlabWilliams>>;
+  static const Traversal line{"recursive_box_test_twice",
+                              TreeKind::homework,
+                              1,
+                              "williams_twice",
+                              false,
+                              "",
+                              kClosestAndAny,
+                              true,
+                              cpu_has_any,
+                              &EachRay<SceneView, Twice>::trace,
+                              &EachRay<SceneView, Twice>::counted};
+  return line;
+}
+
 }  // namespace bvhlab

@@ -41,4 +41,11 @@ std::string_view tree_kind_name(TreeKind kind);
 /* Whether the traversal of this name (or alias) takes a box test; false for an unknown name. */
 bool takes_slab(std::string_view traversal);
 
+/* The in-situ ablation of the box test, not a line of the table: the homework's recursive
+   traversal with the Williams test evaluated twice at every box (geom/slab.h's SlabTwice). Its
+   hits, and its counters (one box test a box), are recursive/williams's bit for bit; what it
+   takes longer is the box test's own cost. Named "recursive_box_test_twice", box test
+   "williams_twice"; no lookup above finds it. */
+const Traversal& box_test_twice_traversal();
+
 }  // namespace bvhlab

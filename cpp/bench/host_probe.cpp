@@ -1,0 +1,109 @@
+#include "host_probe.h"
+
+#include <sched.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <benchmark/benchmark.h>
+
+namespace bvhlab::bench {
+
+std::vector<int> allowed_cpus() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  std::vector<int> cpus;
+  if (sched_getaffinity(0, sizeof set, &set) != 0) return cpus;
+  for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu)
+    if (CPU_ISSET(cpu, &set)) cpus.push_back(cpu);
+  return cpus;
+}
+
+HostSample sample_host() {
+  static const std::vector<int> cpus = allowed_cpus();
+  static const double tick = 1.0 / double(sysconf(_SC_CLK_TCK));
+  HostSample s;
+  std::ifstream stat("/proc/stat");
+  for (std::string line; std::getline(stat, line);) {
+    int cpu = -1;
+    if (std::sscanf(line.c_str(), "cpu%d", &cpu) != 1) continue;  // the "cpu " total too
+    bool mine = false;
+    for (int c : cpus) mine = mine || c == cpu;
+    if (!mine) continue;
+    std::istringstream fields(line.substr(line.find(' ')));
+    // user nice system idle iowait irq softirq steal
+    std::uint64_t v[8] = {};
+    for (auto& x : v) fields >> x;
+    s.idle_seconds += double(v[3]) * tick;
+    s.steal_seconds += double(v[7]) * tick;
+  }
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  s.involuntary_switches = usage.ru_nivcsw;
+  return s;
+}
+
+namespace {
+
+constexpr std::size_t kChainSteps = 400000;
+constexpr std::size_t kCacheSteps = 20000;  // a 4 MiB ring: past L2, within the shared cache
+constexpr std::size_t kMemorySteps = 4000;  // a 64 MiB ring, a new part each time: memory
+
+/* A ring of 2^bits slots, slot i holding the next: (a i + c) mod 2^bits, a single cycle by the
+   Hull-Dobell theorem (c odd, a = 1 mod 4). Each load's address depends on the one before and
+   the jumps look random, so neither the out-of-order core nor a prefetcher can run ahead. */
+std::vector<std::uint32_t> ring_of(unsigned bits) {
+  std::vector<std::uint32_t> next(std::size_t(1) << bits);
+  const std::uint32_t mask = std::uint32_t(next.size() - 1);
+  for (std::size_t i = 0; i < next.size(); ++i)
+    next[i] = std::uint32_t((1664525u * std::uint32_t(i) + 1013904223u) & mask);
+  return next;
+}
+
+std::uint32_t chase(const std::vector<std::uint32_t>& ring, std::uint32_t at, std::size_t steps) {
+  for (std::size_t i = 0; i < steps; ++i) at = ring[at];
+  return at;
+}
+
+template <class Fn>
+double nanoseconds_of(Fn&& fn) {
+  const auto start = std::chrono::steady_clock::now();
+  fn();
+  return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+Calibration run_calibration() {
+  static const std::vector<std::uint32_t> cache_ring = ring_of(20);
+  static const std::vector<std::uint32_t> memory_ring = ring_of(24);
+  static std::uint32_t memory_at = 0;
+  Calibration c{};
+  c.compute_ns = nanoseconds_of([] {
+    double x = 1.0;
+    for (std::size_t i = 0; i < kChainSteps; ++i) {
+      x = x * 0.999999 + 1e-6;
+      benchmark::DoNotOptimize(x);
+    }
+  });
+  // Once to bring its lines into the caches, whatever the benchmark left there, once timed.
+  benchmark::DoNotOptimize(chase(cache_ring, 0, kCacheSteps));
+  // The least of three: an interrupt in one is the timer's noise, a slow host slows all three.
+  c.cache_ns = 1e300;
+  for (int i = 0; i < 3; ++i) {
+    c.cache_ns = std::min(c.cache_ns, nanoseconds_of([&] {
+                            benchmark::DoNotOptimize(chase(cache_ring, 0, kCacheSteps));
+                          }));
+  }
+  c.memory_ns = nanoseconds_of([&] { memory_at = chase(memory_ring, memory_at, kMemorySteps); });
+  benchmark::DoNotOptimize(memory_at);
+  return c;
+}
+
+}  // namespace bvhlab::bench

@@ -1,0 +1,32 @@
+#pragma once
+// What the host did to one repetition: a calibration kernel's time right after it, and the
+// steal, idle and involuntary context switches during it. A shared VM's speed drifts from
+// minute to minute and /proc/stat need not show steal; a fixed kernel timed in the same process
+// does show a slowed host, so the analysis can reject the repetitions it disturbed.
+
+#include <cstdint>
+#include <vector>
+
+namespace bvhlab::bench {
+
+/* Steal and idle time of the CPUs this process may run on, and its involuntary switches. */
+struct HostSample {
+  double steal_seconds = 0, idle_seconds = 0;
+  std::int64_t involuntary_switches = 0;
+};
+HostSample sample_host();
+
+/* Nanoseconds of the calibration kernel, a few milliseconds in all: a fixed dependent
+   arithmetic chain (the core's speed); a pointer chase through the same 20,000 cache lines of a
+   4 MiB ring, brought into the caches first, the least of three (the shared cache's speed:
+   on this VM the index that follows the host's slow spells); and one through 4,000 lines of a
+   64 MiB ring not read for long (the memory's latency). */
+struct Calibration {
+  double compute_ns, cache_ns, memory_ns;
+};
+Calibration run_calibration();
+
+/* The CPUs this process may run on (its affinity mask). */
+std::vector<int> allowed_cpus();
+
+}  // namespace bvhlab::bench

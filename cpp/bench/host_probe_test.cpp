@@ -1,0 +1,53 @@
+#include "host_probe.h"
+
+#include <gtest/gtest.h>
+#include <sched.h>
+
+#include <algorithm>
+#include <cmath>
+#include <thread>
+
+namespace bvhlab::bench {
+namespace {
+
+TEST(HostProbe, AllowedCpusFollowTheAffinityMask) {
+  cpu_set_t saved;
+  ASSERT_EQ(sched_getaffinity(0, sizeof saved, &saved), 0);
+  const std::vector<int> all = allowed_cpus();
+  ASSERT_FALSE(all.empty());
+  cpu_set_t one;
+  CPU_ZERO(&one);
+  CPU_SET(all.back(), &one);
+  ASSERT_EQ(sched_setaffinity(0, sizeof one, &one), 0);
+  EXPECT_EQ(allowed_cpus(), std::vector<int>{all.back()});
+  ASSERT_EQ(sched_setaffinity(0, sizeof saved, &saved), 0);
+  EXPECT_EQ(allowed_cpus(), all);
+}
+
+TEST(HostProbe, SamplesOnlyGrow) {
+  const HostSample before = sample_host();
+  // A sleep gives the CPU away: idle time may grow, and nothing may shrink.
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  const HostSample after = sample_host();
+  EXPECT_GE(after.idle_seconds, before.idle_seconds);
+  EXPECT_GE(after.steal_seconds, before.steal_seconds);
+  EXPECT_GE(after.involuntary_switches, before.involuntary_switches);
+  EXPECT_GE(before.idle_seconds, 0.0);
+}
+
+TEST(HostProbe, CalibrationTimesEachPartOfTheKernel) {
+  const Calibration c = run_calibration();
+  for (double ns : {c.compute_ns, c.cache_ns, c.memory_ns}) {
+    EXPECT_TRUE(std::isfinite(ns));
+    EXPECT_GT(ns, 0.0);
+  }
+  // 400,000 dependent multiply-adds cannot take less than 400,000 cycles: over 40 us at any
+  // clock below 10 GHz; a kernel the compiler folded away would take nanoseconds.
+  EXPECT_GT(c.compute_ns, 40e3);
+  // 20,000 dependent loads: at least a cycle each.
+  EXPECT_GT(c.cache_ns, 2e3);
+  EXPECT_GT(c.memory_ns, 400.0);
+}
+
+}  // namespace
+}  // namespace bvhlab::bench

@@ -1,0 +1,69 @@
+"""When the host disturbed a repetition: one rule, for the runner (which replaces a process the
+host disturbed too much) and for the analysis (which leaves disturbed repetitions out).
+
+Each repetition carries the host probe's counters (cpp/bench/host_probe.h). On this shared VM
+the host's slow spells show in the shared-cache calibration (a fixed pointer chase timed right
+after the repetition): about four times its usual time while a trace runs 40% slower. Another
+process on the same CPU shows in the involuntary context switches; a hypervisor that takes the
+CPU away, in the steal time. A repetition is disturbed when any of these says so.
+"""
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+
+CALIBRATION = "host_calibration_cache_ns"
+SWITCHES = "host_involuntary_switches"
+STEAL = "host_steal_s"
+WALL = "host_wall_s"
+PROBE_COUNTERS = ("host_started_s", WALL, "host_calibration_compute_ns", CALIBRATION,
+                  "host_calibration_memory_ns", STEAL, "host_idle_s", SWITCHES)
+
+CALIBRATION_MARGIN = 1.5  # disturbed above 1.5 times the run's best calibration
+BEST_QUANTILE = 0.10  # the run's best: its 10th percentile, not one lucky minimum
+SWITCHES_PER_SECOND = 50.0  # undisturbed runs here see 0 to 10 a second; a CPU shared, 100 or more
+MIN_SWITCHES = 10  # a two-thread repetition of 30 ms can see 7 with nothing else running
+STEAL_SHARE = 0.01
+REPLACE_SHARE = 0.25  # a process with more of its repetitions disturbed is run again
+
+RULE_TEXT = (f"a repetition is disturbed when the calibration right after it took more than "
+             f"{CALIBRATION_MARGIN:g} times the run's best (its {BEST_QUANTILE:.0%} quantile), or "
+             f"it saw more than {SWITCHES_PER_SECOND:g} involuntary context switches a second "
+             f"(and at least {MIN_SWITCHES}), or steal time above {STEAL_SHARE:.0%} of it; a "
+             f"process with more than {REPLACE_SHARE:.0%} of its repetitions disturbed is run "
+             f"again, within the budget")
+
+
+def quantile(values: Sequence[float], q: float) -> float:
+    """The q-quantile by linear interpolation (numpy's default), without numpy."""
+    ordered = sorted(values)
+    if not ordered:
+        return math.nan
+    at = q * (len(ordered) - 1)
+    low = math.floor(at)
+    high = min(low + 1, len(ordered) - 1)
+    return ordered[low] + (ordered[high] - ordered[low]) * (at - low)
+
+
+def best_calibration(reps: Sequence[Mapping[str, float]]) -> float:
+    return quantile([float(r[CALIBRATION]) for r in reps], BEST_QUANTILE)
+
+
+def is_disturbed(rep: Mapping[str, float], best: float) -> bool:
+    wall = max(float(rep[WALL]), 1e-9)
+    switches = float(rep[SWITCHES])
+    return (float(rep[CALIBRATION]) > CALIBRATION_MARGIN * best
+            or (switches >= MIN_SWITCHES and switches / wall > SWITCHES_PER_SECOND)
+            or float(rep[STEAL]) > STEAL_SHARE * wall)
+
+
+def disturbed(reps: Sequence[Mapping[str, float]], best: float | None = None) -> list[bool]:
+    """For each repetition (a mapping with the probe's counters), whether the host disturbed it,
+    against `best` (default: the best calibration of `reps` themselves)."""
+    reference = best_calibration(reps) if best is None else best
+    return [is_disturbed(r, reference) for r in reps]
+
+
+def replace_budget(processes: int) -> int:
+    """How many processes of an experiment may be run again: half as many as it has, rounded up."""
+    return (processes + 1) // 2

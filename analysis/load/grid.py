@@ -8,7 +8,9 @@ results' context as `bvhlab_args`. They hold `spheres` (the N) and value lists (
 configurations holding `<value>` only up to L; `<list>_max_spheres: [L]`, for a value list
 `<list>` of the arguments, measures those holding any of its values but the first only up to L
 (`images`: the first size at every N); another `..._up_to: [L]` lets any configuration stop at
-L. Every other configuration is measured at every N.
+L. Every other configuration is measured at every N. A family that holds only the first value
+of a list (BM_BoxTestTwice: the homework's box test) is one fixed configuration of it; every
+other family holding the field has every value asked.
 """
 from __future__ import annotations
 
@@ -89,6 +91,8 @@ def _check_values(path: Path, df: pd.DataFrame, args: dict) -> None:
             continue
         for family, group in df[df[field].notna()].groupby("family", sort=False):
             have = {field_text(v) for v in group[field]}
+            if len(have) == 1 and len(wanted) > 1 and str(wanted[0]) in have:
+                continue  # a family at the first value only: one fixed configuration of it
             for value in wanted:
                 if str(value) not in have:
                     template = group["name"].iloc[0]

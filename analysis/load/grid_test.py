@@ -181,3 +181,16 @@ def test_recorded_arguments_must_be_there_and_well_formed(tmp_path, recorded, me
         data["context"]["bvhlab_args"] = recorded
     with pytest.raises(LoadError, match=message):
         _load(tmp_path, "split_axis", data)[1]()
+
+
+def test_a_family_at_the_first_value_only_is_a_fixed_configuration(tmp_path):
+    """slab_test's ablation runs the homework's box test only; its in-situ traces, every one."""
+    slabs = ["williams", "smits", "minmax", "minmax_robust", "simd"]
+    data = _with_args(json.loads((QUICK / "slab_test.json").read_text()), slabs=slabs)
+    twice = [b for b in data["benchmarks"] if b["run_name"].startswith("BM_BoxTestTwice/")]
+    assert twice and all("/slab:williams/" in b["run_name"] for b in twice)
+    _load(tmp_path, "slab_test", data)[1]()
+    data["benchmarks"] = [b for b in data["benchmarks"] if not (
+        b["run_name"].startswith("BM_Trace/") and "/slab:smits/" in b["run_name"])]
+    with pytest.raises(LoadError, match="slab:smits.* missing"):
+        _load(tmp_path, "slab_test", data)[1]()

@@ -19,16 +19,21 @@ def homework_section(inp: Inputs) -> Part:
         part.add(NOT_RUN.format(file=inp.file_of("homework_table")), "")
         return part
     machines = {inp.machine: df}
+    o2 = inp.ours.frame("homework_table_o2")
+    if o2 is not None:  # the same code at the homework's flags, beside ours
+        machines[f"{inp.machine} at -O2"] = o2
     machines.update({h: r.frame("homework_table") for h, r in inp.others.items()
                      if r.frame("homework_table") is not None})
     t = table_homework.table(machines)
     process = None
     if inp.process is not None:
         process = table_process_times.table(inp.process.frame, df)
-    others = " and on " + ", ".join(f"`{h}`" for h in machines if h != inp.machine) \
-        if len(machines) > 1 else ""
+    others = " and on " + ", ".join(f"`{h}`" for h in inp.others if h in machines) \
+        if set(inp.others) & set(machines) else ""
     part.add(f"The homework's times ({homework.MACHINE}: {homework.MACHINE_DESCRIPTION}; "
-             f"{homework.TIMING}) beside ours on `{inp.machine}`{others}. Ours: preprocessing is "
+             f"{homework.TIMING}) beside ours on `{inp.machine}`{others}"
+             + (" (*at -O2*: the same code built with the homework's -O2 and no -march=native, "
+                "homework_table_o2)" if o2 is not None else "") + ". Ours: preprocessing is "
              "the cold build, ray tracing one image, medians [95% CI] of the repetitions; the "
              "total adds the two medians. N the homework could not run shows as *not run*.", "",
              part.table(table_homework.NAME, table_homework.markdown(t)), "")

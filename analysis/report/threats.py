@@ -129,13 +129,37 @@ def page_sizes(inp: Inputs) -> str:
             "granted, which the results cannot tell apart.")
 
 
+def _at_o2(inp: Inputs, family: str, mode: str | None) -> str | None:
+    """homework_table_o2's time over homework_table's for one family at their largest common N
+    (each built with its own flags), or None where either lacks it. The two files share no
+    processes: the interval is Welch's."""
+    ours, o2 = inp.ours.frame("homework_table"), inp.ours.frame("homework_table_o2")
+    if ours is None or o2 is None:
+        return None
+    pick = lambda df: homework.at_homework_image(  # noqa: E731
+        df[(df["family"] == family) & ((df["mode"] == mode) if mode else True)])
+    a, b = pick(o2), pick(ours)
+    ns = sorted(set(a["n"]) & set(b["n"]))
+    if not ns:
+        return None
+    n = ns[-1]
+    r = stats.ratio_ci(a.loc[a["n"] == n, "seconds"], b.loc[b["n"] == n, "seconds"])
+    return f"{fmt.ratio_ci(r.value, r.lo, r.hi)} at N = {fmt.count(n)}"
+
+
 def flags(inp: Inputs) -> str:
     c = inp.ours.context
-    return (f"**Compiler flags.** Ours: {c.get('compiler', '?')} `{c.get('cxx_flags', '?')}` "
+    head = (f"**Compiler flags.** Ours: {c.get('compiler', '?')} `{c.get('cxx_flags', '?')}` "
             f"({c.get('build_type', '?')}); the homework's: gcc at `{HOMEWORK_FLAGS}` (its "
-            "\"second-level optimizations\"), a 1990s gcc for a MIPS R4400. Not sized: no build "
-            "at the homework's flags was measured, so the ratios to the homework's times mix "
-            "flags, compiler version and machine.")
+            "\"second-level optimizations\"), a 1990s gcc for a MIPS R4400.")
+    build, trace = _at_o2(inp, "BM_Build", "cold"), _at_o2(inp, "BM_Trace", None)
+    if build is None or trace is None:
+        return (head + " Not sized: no build at the homework's flags was measured, so the "
+                "ratios to the homework's times mix flags, compiler version and machine.")
+    o2 = inp.ours.files["homework_table_o2"].context.get("cxx_flags", "?")
+    return (head + f" The same code built at `{o2}` (homework_table_o2) takes, over ours, "
+            f"{build} for the cold build and {trace} for the trace: that much of the ratios "
+            "to the homework's times is our flags; the rest is compiler version and machine.")
 
 
 def debug_library(inp: Inputs) -> str:

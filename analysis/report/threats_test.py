@@ -72,3 +72,26 @@ def test_steal_follows_the_probe(tmp_path):
     text = threats_section(_inputs(results, tmp_path)).text
     assert _bullet(text, "Steal time.").startswith("- **Steal time.** 750 ms of steal over ")
     assert "in 3 of " in _bullet(text, "Steal time.")
+
+
+def test_the_flags_are_sized_by_the_o2_build_when_it_ran(tmp_path):
+    """A homework_table_o2 that takes 1.3 times as long at every benchmark: the bullet says so."""
+    results = tmp_path / "results"
+    shutil.copytree(RESULTS, results)
+    quick = results / "vm" / "quick"
+    data = json.loads((quick / "homework_table.json").read_text())
+    data["context"]["bvhlab_experiment"] = "homework_table_o2"
+    data["context"]["cxx_flags"] = "-O2 -DNDEBUG"
+    for b in data["benchmarks"]:
+        b["real_time"] *= 1.3
+    (quick / "homework_table_o2.json").write_text(json.dumps(data))
+    grids = tmp_path / "experiments"
+    shutil.copytree(EXPERIMENTS, grids)
+    spec = json.loads((grids / "homework_table.json").read_text())
+    spec["name"], spec["binary"], spec["output"] = ("homework_table_o2", "bench_homework_table_o2",
+                                                    "homework_table_o2.json")
+    (grids / "homework_table_o2.json").write_text(json.dumps(spec))
+    inp = load_inputs(results, "vm", "vm", "quick", tmp_path / "out", tmp_path / "images", grids)
+    flags = _bullet(threats_section(inp).text, "Compiler flags.")
+    assert "`-O2 -DNDEBUG` (homework_table_o2)" in flags
+    assert flags.count("1.30× [") == 2, flags

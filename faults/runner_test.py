@@ -249,4 +249,6 @@ def test_a_committed_results_file_names_a_real_benchmark() -> None:
     keys = {k for e in real["benchmarks"] for k in e}
     fake = {k for e in fake_bench.document(NAME, 3)["benchmarks"] for k in e}
     assert {"name", "run_name", "run_type", "repetition_index", "real_time", "cpu_time",
-            "time_unit", "aggregate_name"} <= keys & fake
+            "time_unit"} <= keys & fake
+    # One process writes aggregates; the runner's merge of them keeps repetitions only.
+    assert "aggregate_name" in fake and "bvhlab_process" in keys and "aggregate_name" not in keys

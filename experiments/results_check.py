@@ -122,9 +122,9 @@ def _aggregates(entries: list[dict], runs: Counter, expected: tuple[str, ...], w
             raise ExperimentError(f"{where}: {run}: unexpected aggregate '{extra[0]}'")
 
 
-def check_document(text: bytes | str, exp: Experiment, profile: str, where: str) -> None:
-    """Raises ExperimentError, naming `where`, unless `text` is a complete results file of this
-    experiment and profile."""
+def _parsed(text: bytes | str, exp: Experiment, profile: str, where: str) -> tuple[dict, list[dict]]:
+    """The document and its entries, if it is Google Benchmark JSON of this experiment, run with
+    the profile's arguments."""
     try:
         data = json.loads(text)
     except (UnicodeDecodeError, json.JSONDecodeError, RecursionError) as e:
@@ -138,6 +138,13 @@ def check_document(text: bytes | str, exp: Experiment, profile: str, where: str)
         recorded_args(context, exp.profiles[profile].args)
     except ExperimentError as e:
         raise ExperimentError(f"{where}: {e}") from None
+    return data, entries
+
+
+def check_document(text: bytes | str, exp: Experiment, profile: str, where: str) -> None:
+    """Raises ExperimentError, naming `where`, unless `text` is a complete results file of this
+    experiment and profile."""
+    data, entries = _parsed(text, exp, profile, where)
     runs = [b for b in entries if b["run_type"] == "iteration"]
     if not runs:
         raise ExperimentError(f"{where}: no benchmark ran (is the filter '{exp.filter}' right?)")
@@ -176,20 +183,10 @@ def check_merged(text: bytes | str, exp: Experiment, profile: str, where: str) -
     """Raises ExperimentError, naming `where`, unless `text` is a complete merged results file of
     this experiment and profile: schema 2, its processes listed, each kept one with every
     benchmark's declared repetitions, the same benchmarks in each, and every number sound."""
-    try:
-        data = json.loads(text)
-    except (UnicodeDecodeError, json.JSONDecodeError, RecursionError) as e:
-        raise ExperimentError(f"{where}: not a complete JSON results file ({e})") from None
-    entries = google_benchmark_entries(data, where)
-    context = data["context"]
-    if context.get("bvhlab_schema") != "2":
-        raise ExperimentError(f"{where}: bvhlab_schema is {context.get('bvhlab_schema')!r}, not '2'")
-    if context.get("bvhlab_experiment") != exp.name:
-        raise ExperimentError(f"{where}: context names experiment {context.get('bvhlab_experiment')!r}")
-    try:
-        recorded_args(context, exp.profiles[profile].args)
-    except ExperimentError as e:
-        raise ExperimentError(f"{where}: {e}") from None
+    data, entries = _parsed(text, exp, profile, where)
+    schema = data["context"].get("bvhlab_schema")
+    if schema != "2":
+        raise ExperimentError(f"{where}: bvhlab_schema is {schema!r}, not '2'")
     processes = data.get("bvhlab_processes")
     if not isinstance(processes, list) or not all(
             isinstance(p, dict) and type(p.get("index")) is int and

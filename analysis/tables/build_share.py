@@ -7,6 +7,7 @@ from __future__ import annotations
 import pandas as pd
 
 from analysis import stats
+from analysis.claims.claim import per_n_ratios
 from analysis.load.homework import IMAGE
 from analysis.util import fmt
 
@@ -37,14 +38,8 @@ def per_n(df: pd.DataFrame, image: int, mode: str, claimed: stats.Claimed,
     trace = df[df["family"] == "BM_Trace"]
     if "image" in trace and trace["image"].notna().any():
         trace = trace[trace["image"] == image]
-    found = sorted(int(n) for n in set(build["n"]) & set(trace["n"]) if ns[0] <= n <= ns[1])
-    level = stats.bonferroni(max(1, len(found))) if level is None else level
-    out = []
-    for n in found:
-        r = stats.ratio_ci(build.loc[build["n"] == n, "seconds"],
-                           trace.loc[trace["n"] == n, "seconds"], level)
-        out.append((n, r, stats.verdict(r.lo, r.hi, claimed)))
-    return out
+    within = lambda d: d[d["n"].between(ns[0], ns[1])]  # noqa: E731
+    return per_n_ratios(within(build), within(trace), claimed, level)
 
 
 def table(df: pd.DataFrame, claimed: stats.Claimed) -> pd.DataFrame:

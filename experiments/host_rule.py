@@ -2,31 +2,38 @@
 host disturbed too much) and for the analysis (which leaves disturbed repetitions out).
 
 Each repetition carries the host probe's counters (cpp/bench/host_probe.h). On this shared VM
-the host's slow spells show in the shared-cache calibration (a fixed pointer chase timed right
-after the repetition): about four times its usual time while a trace runs 40% slower. Another
-process on the same CPU shows in the involuntary context switches; a hypervisor that takes the
-CPU away, in the steal time. A repetition is disturbed when any of these says so.
+the host's slow spells show in the branch-predictor calibration (a loop whose branch follows
+the same random bits each time, timed just before and just after the repetition, the greater of
+the two): in two quick runs of homework_table and traversal, the repetitions more than 1.2 times
+their benchmark's best had it at 1.95 times its best (median; a quarter under 1.85), the others
+at 1.02 (three quarters under 1.07). The shared-cache chase does not follow the spells (1.09
+times its best in those repetitions, 1.06 in the others), nor does the arithmetic chain: both
+are recorded, neither judged. Another process on
+the same CPU shows in the involuntary context switches; a hypervisor that takes the CPU away, in
+the steal time. A repetition is disturbed when any of these says so.
 """
 from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
 
-CALIBRATION = "host_calibration_cache_ns"
+CALIBRATION = "host_calibration_branch_ns"
 SWITCHES = "host_involuntary_switches"
 STEAL = "host_steal_s"
 WALL = "host_wall_s"
-PROBE_COUNTERS = ("host_started_s", WALL, "host_calibration_compute_ns", CALIBRATION,
-                  "host_calibration_memory_ns", STEAL, "host_idle_s", SWITCHES)
+PROBE_COUNTERS = ("host_started_s", WALL, "host_calibration_compute_ns",
+                  "host_calibration_cache_ns", "host_calibration_memory_ns", CALIBRATION, STEAL,
+                  "host_idle_s", SWITCHES)
 
 CALIBRATION_MARGIN = 1.5  # disturbed above 1.5 times the run's best calibration
 BEST_QUANTILE = 0.10  # the run's best: its 10th percentile, not one lucky minimum
 SWITCHES_PER_SECOND = 50.0  # undisturbed runs here see 0 to 10 a second; a CPU shared, 100 or more
 MIN_SWITCHES = 10  # a two-thread repetition of 30 ms can see 7 with nothing else running
 STEAL_SHARE = 0.01
-REPLACE_SHARE = 0.25  # a process with more of its repetitions disturbed is run again
+REPLACE_SHARE = 0.5  # a process with more of its repetitions disturbed is run again
 
-RULE_TEXT = (f"a repetition is disturbed when the calibration right after it took more than "
+RULE_TEXT = (f"a repetition is disturbed when the branch-predictor calibration just before or "
+             f"just after it took more than "
              f"{CALIBRATION_MARGIN:g} times the run's best (its {BEST_QUANTILE:.0%} quantile), or "
              f"it saw more than {SWITCHES_PER_SECOND:g} involuntary context switches a second "
              f"(and at least {MIN_SWITCHES}), or steal time above {STEAL_SHARE:.0%} of it; a "

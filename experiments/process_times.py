@@ -15,6 +15,7 @@ import os
 import random
 import socket
 import tempfile
+import time
 from collections.abc import Callable
 from pathlib import Path
 
@@ -127,18 +128,22 @@ HOMEWORK_CUTOFF = 8  # the homework's insertion-sort breakpoint, never this mach
 
 
 def _one_run(binary: Path, n: int, cpus: list[int] | None) -> dict:
-    """One render as the homework's program did it: build, trace, write the image; no counting."""
+    """One render as the homework's program did it: build, trace, write the image; no counting.
+    The wall time is the runner's clock around /usr/bin/time (whose own %e counts in steps of
+    10 ms, 1.4% of the smallest run here); its start adds well under a millisecond."""
     with tempfile.NamedTemporaryFile("r", suffix=".time") as timing, \
             tempfile.TemporaryDirectory() as images:
+        started = time.perf_counter()
         done = children.run(["/usr/bin/time", "-f", TIME_FORMAT, "-o", timing.name, str(binary),
                              "--spheres", str(n), "--cutoff", str(HOMEWORK_CUTOFF), "--no-counts",
                              "--out", f"{images}/render.png"],
                             capture_stdout=True, cpus=cpus)
+        wall = time.perf_counter() - started
         if done.status != 0:
             raise _failure(f"{binary} --spheres {n}", done)
         timed = timing.read().split()[-4:]
     try:
-        wall, user, sys_, rss = float(timed[0]), float(timed[1]), float(timed[2]), int(timed[3])
+        user, sys_, rss = float(timed[1]), float(timed[2]), int(timed[3])
     except (ValueError, IndexError):
         raise ExperimentError(f"/usr/bin/time wrote no times for {binary} --spheres {n}") from None
     tool = _json_object(done.stdout, f"{binary} --spheres {n}")

@@ -86,7 +86,7 @@ TOTAL = len(fake_bench.NAMES) * REPS  # 6 repetitions a process
 
 
 def test_a_process_mostly_disturbed_is_replaced_and_one_barely_disturbed_is_kept() -> None:
-    limit = int(host_rule.REPLACE_SHARE * TOTAL)  # 1 of 6: not more than the share
+    limit = int(host_rule.REPLACE_SHARE * TOTAL)  # 3 of 6: not more than the share
     got = runs(3)
     assert got.add(process(0, disturbed=limit)) is False
     assert got.processes[0].status == KEPT and got.processes[0].disturbed == limit

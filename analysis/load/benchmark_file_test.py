@@ -154,7 +154,8 @@ def test_a_file_that_is_not_text_or_cannot_be_read(tmp_path, monkeypatch):
 
 
 PROBE = {"host_started_s": 1.0, "host_wall_s": 0.1, "host_calibration_compute_ns": 1e6,
-         "host_calibration_cache_ns": 3e5, "host_calibration_memory_ns": 1e6, "host_steal_s": 0.0,
+         "host_calibration_cache_ns": 3e5, "host_calibration_memory_ns": 1e6,
+         "host_calibration_branch_ns": 3e4, "host_steal_s": 0.0,
          "host_idle_s": 0.0, "host_involuntary_switches": 0.0}
 
 
@@ -170,7 +171,7 @@ def _two_processes(tmp_path: Path, statuses: tuple[str, str] = ("kept", "kept"),
         for b in runs:
             e = dict(b, bvhlab_process=k, **PROBE)
             if slow == (k, b["repetition_index"]):
-                e["host_calibration_cache_ns"] = 4 * PROBE["host_calibration_cache_ns"]
+                e["host_calibration_branch_ns"] = 2 * PROBE["host_calibration_branch_ns"]
             merged.append(e)
     data["benchmarks"] = merged
     data["bvhlab_processes"] = [{"index": k, "status": s} for k, s in enumerate(statuses)]
@@ -213,7 +214,7 @@ def test_a_benchmark_disturbed_in_every_repetition_keeps_them_all(tmp_path):
     data = json.loads(p.read_text())
     for e in data["benchmarks"]:
         if "builder:sort/" in e["run_name"]:
-            e["host_calibration_cache_ns"] = 4 * PROBE["host_calibration_cache_ns"]
+            e["host_calibration_branch_ns"] = 2 * PROBE["host_calibration_branch_ns"]
     _write(p, json.dumps(data))
     loaded = load_file(p)
     assert len(loaded.frame) == 12

@@ -25,8 +25,18 @@ def _tuned(results, **changes) -> None:
     path.write_text(json.dumps(data))
 
 
+def _of_the_results_shown(results) -> None:
+    """The tuned fixture made the sweep of the quick insertion_cutoff fixture: its commit and
+    date, whichever run the fixtures were last made from."""
+    sweep = json.loads((results / "vm" / "quick" / "insertion_cutoff.json").read_text())
+    _tuned(results, git_commit=sweep["context"]["git_commit"], date=sweep["context"]["date"])
+
+
 def test_a_tuned_file_of_the_results_shown_is_marked(tmp_path):
-    inp = _inputs(RESULTS, tmp_path)
+    results = tmp_path / "results"
+    shutil.copytree(RESULTS, results)
+    _of_the_results_shown(results)
+    inp = _inputs(results, tmp_path)
     text = " ".join(tuned_lines(inp))
     assert text.startswith("**Tuned breakpoint** (") and NOT_FROM not in text
     assert f"at commit `{inp.tuned['git_commit']}`" in text
@@ -47,6 +57,7 @@ def test_a_tuned_file_of_another_commit_is_said_so_and_not_marked(tmp_path):
 def test_a_tuned_file_of_another_profile_or_run_is_said_so(tmp_path):
     results = tmp_path / "results"
     shutil.copytree(RESULTS, results)
+    _of_the_results_shown(results)
     _tuned(results, profile="full")
     assert "profile *full*, not *quick*" in " ".join(tuned_lines(_inputs(results, tmp_path)))
     _tuned(results, profile="quick", date="2020-01-01T00:00:00+00:00")

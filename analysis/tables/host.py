@@ -2,7 +2,7 @@
 its processes (and how many ran again because the host disturbed them), the share of
 repetitions left out as disturbed, the spread of the repetitions that count (the median over
 its benchmarks of their coefficient of variation, within a process and between the processes'
-medians), and the host speed index (the shared-cache calibration, experiments/host_rule.py)
+medians), and the host speed index (the branch-predictor calibration, experiments/host_rule.py)
 at its best and at its median."""
 from __future__ import annotations
 
@@ -12,6 +12,7 @@ import numpy as np
 import pandas as pd
 
 from analysis.load.benchmark_file import Loaded
+from analysis.load.runner_module import runner_module
 from analysis.util import fmt
 
 NAME = "host"
@@ -38,7 +39,7 @@ def row(loaded: Loaded) -> dict:
     kept = host[host["left_out"] != "replaced"]
     processes = loaded.processes
     within, between = spreads(loaded.frame)
-    probe = "host_calibration_cache_ns"
+    probe = runner_module("host_rule").CALIBRATION
     has_probe = probe in kept.columns
     return {"experiment": loaded.experiment,
             "processes": sum(p["status"] == "kept" for p in processes),

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <string>
 
@@ -54,6 +55,8 @@ namespace {
 constexpr std::size_t kChainSteps = 400000;
 constexpr std::size_t kCacheSteps = 20000;  // a 4 MiB ring: past L2, within the shared cache
 constexpr std::size_t kMemorySteps = 4000;  // a 64 MiB ring, a new part each time: memory
+constexpr std::size_t kBranchBits = 1 << 14;
+constexpr int kBranchPasses = 4;
 
 /* A ring of 2^bits slots, slot i holding the next: (a i + c) mod 2^bits, a single cycle by the
    Hull-Dobell theorem (c odd, a = 1 mod 4). Each load's address depends on the one before and
@@ -71,6 +74,32 @@ std::uint32_t chase(const std::vector<std::uint32_t>& ring, std::uint32_t at, st
   return at;
 }
 
+/* Random bits, one a byte: the low bit of the standard's mt19937 from seed 1, the same
+   everywhere. */
+std::vector<std::uint8_t> branch_bits() {
+  std::vector<std::uint8_t> bits(kBranchBits);
+  std::mt19937 random(1);
+  for (auto& b : bits) b = std::uint8_t(random() & 1);
+  return bits;
+}
+
+/* A branch taken or not as the bits say; the sum kept live each step so that the compiler
+   keeps the branch rather than a conditional move. Never inlined: the predictor learns a branch
+   at its address, and every run must be of the one copy. */
+[[gnu::noinline]] std::uint64_t follow(const std::vector<std::uint8_t>& bits) {
+  std::uint64_t sum = 0;
+  for (int pass = 0; pass < kBranchPasses; ++pass) {
+    for (std::size_t i = 0; i < bits.size(); ++i) {
+      if (bits[i])
+        sum += i;
+      else
+        sum ^= i;
+      benchmark::DoNotOptimize(sum);
+    }
+  }
+  return sum;
+}
+
 template <class Fn>
 double nanoseconds_of(Fn&& fn) {
   const auto start = std::chrono::steady_clock::now();
@@ -83,6 +112,7 @@ double nanoseconds_of(Fn&& fn) {
 Calibration run_calibration() {
   static const std::vector<std::uint32_t> cache_ring = ring_of(20);
   static const std::vector<std::uint32_t> memory_ring = ring_of(24);
+  static const std::vector<std::uint8_t> bits = branch_bits();
   static std::uint32_t memory_at = 0;
   Calibration c{};
   c.compute_ns = nanoseconds_of([] {
@@ -103,6 +133,14 @@ Calibration run_calibration() {
   }
   c.memory_ns = nanoseconds_of([&] { memory_at = chase(memory_ring, memory_at, kMemorySteps); });
   benchmark::DoNotOptimize(memory_at);
+  // The predictor relearns the bits over a few runs, whatever the benchmark taught it: those
+  // are not timed, then the least of five.
+  for (int i = 0; i < 3; ++i) benchmark::DoNotOptimize(follow(bits));
+  c.branch_ns = 1e300;
+  for (int i = 0; i < 5; ++i) {
+    c.branch_ns =
+        std::min(c.branch_ns, nanoseconds_of([&] { benchmark::DoNotOptimize(follow(bits)); }));
+  }
   return c;
 }
 

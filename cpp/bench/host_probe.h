@@ -18,11 +18,14 @@ HostSample sample_host();
 
 /* Nanoseconds of the calibration kernel, a few milliseconds in all: a fixed dependent
    arithmetic chain (the core's speed); a pointer chase through the same 20,000 cache lines of a
-   4 MiB ring, brought into the caches first, the least of three (the shared cache's speed:
-   on this VM the index that follows the host's slow spells); and one through 4,000 lines of a
-   64 MiB ring not read for long (the memory's latency). */
+   4 MiB ring, brought into the caches first, the least of three (the shared cache's speed); one
+   through 4,000 lines of a 64 MiB ring not read for long (the memory's latency); and a loop
+   whose branch follows the same 16 Ki random bits four times, after three untimed runs the least
+   of five (the branch predictor's: it learns the bits to under half a nanosecond a branch, and in
+   this VM's slow spells, which slow a trace by half, it takes twice as long: the index that
+   follows them). */
 struct Calibration {
-  double compute_ns, cache_ns, memory_ns;
+  double compute_ns, cache_ns, memory_ns, branch_ns;
 };
 Calibration run_calibration();
 

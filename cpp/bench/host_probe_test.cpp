@@ -37,7 +37,7 @@ TEST(HostProbe, SamplesOnlyGrow) {
 
 TEST(HostProbe, CalibrationTimesEachPartOfTheKernel) {
   const Calibration c = run_calibration();
-  for (double ns : {c.compute_ns, c.cache_ns, c.memory_ns}) {
+  for (double ns : {c.compute_ns, c.cache_ns, c.memory_ns, c.branch_ns}) {
     EXPECT_TRUE(std::isfinite(ns));
     EXPECT_GT(ns, 0.0);
   }
@@ -47,6 +47,8 @@ TEST(HostProbe, CalibrationTimesEachPartOfTheKernel) {
   // 20,000 dependent loads: at least a cycle each.
   EXPECT_GT(c.cache_ns, 2e3);
   EXPECT_GT(c.memory_ns, 400.0);
+  // 65,536 branches, each a compare and a jump: at least a cycle each.
+  EXPECT_GT(c.branch_ns, 6e3);
 }
 
 }  // namespace

@@ -51,12 +51,45 @@ double cold_builds(const Scene& scene, const BuilderInfo& builder, const BuildCo
   return seconds;  // the buffers are freed here, after the clock stopped
 }
 
+/* Seconds of `batch` warm builds: into the same buffers each time. */
+double warm_builds(const Scene& scene, const BuilderInfo& builder, const BuildConfig& config,
+                   std::span<Node> slots, std::span<Sphere> leaf_spheres, std::size_t batch) {
+  return seconds_of([&] {
+    for (std::size_t b = 0; b < batch; ++b) {
+      preprocess(scene, builder, config, slots, leaf_spheres);
+      benchmark::DoNotOptimize(slots.data());
+      benchmark::DoNotOptimize(leaf_spheres.data());
+      benchmark::ClobberMemory();
+    }
+  });
+}
+
+/* Seconds of `batch` builds in `mode`. */
+double builds(const Scene& scene, const BuilderInfo& builder, const BuildConfig& config,
+              BuildMode mode, std::span<Node> slots, std::span<Sphere> leaf_spheres,
+              std::size_t batch) {
+  switch (mode) {
+    case BuildMode::cold:
+      return cold_builds<Buffer>(scene, builder, config, batch);
+    case BuildMode::cold4k:
+      return cold_builds<SmallPageBuffer>(scene, builder, config, batch);
+    case BuildMode::warm:
+      break;
+  }
+  return warm_builds(scene, builder, config, slots, leaf_spheres, batch);
+}
+
 /* How many builds one clock reading spans: enough for 10 us, so that the clock's own cost
-   (some 20 ns a reading here) is not what a build of a few spheres measures. */
+   (some 20 ns a reading here) is not what a build of a few spheres measures. Sized from one
+   build in the mode timed (a warm build of one sphere is a third of a cold one); from 4096
+   spheres on, a build takes far longer than 10 us and is not run an extra time to know it. */
 std::size_t builds_per_reading(const Scene& scene, const BuilderInfo& builder,
-                               const BuildConfig& config) {
+                               const BuildConfig& config, BuildMode mode, std::span<Node> slots,
+                               std::span<Sphere> leaf_spheres) {
   constexpr double kSpan = 10e-6;
-  const double one = cold_builds<Buffer>(scene, builder, config, 1);
+  constexpr std::size_t kSurelyLong = 4096;
+  if (scene.spheres.size() >= kSurelyLong) return 1;
+  const double one = builds(scene, builder, config, mode, slots, leaf_spheres, 1);
   return std::size_t(std::clamp(std::ceil(kSpan / std::max(one, 1e-9)), 1.0, 10000.0));
 }
 
@@ -67,28 +100,10 @@ void time_build(benchmark::State& state, uint64_t n, const BuilderInfo& builder,
   const Scene& scene = scene_of(n, family);
   Buffer<Node> slots(n);
   Buffer<Sphere> leaf_spheres(n);
-  const std::size_t batch = builds_per_reading(scene, builder, config);
+  const std::size_t batch = builds_per_reading(scene, builder, config, mode, slots, leaf_spheres);
   for (auto _ : state) {
-    double seconds = 0;
-    switch (mode) {
-      case BuildMode::cold:
-        seconds = cold_builds<Buffer>(scene, builder, config, batch);
-        break;
-      case BuildMode::cold4k:
-        seconds = cold_builds<SmallPageBuffer>(scene, builder, config, batch);
-        break;
-      case BuildMode::warm:
-        seconds = seconds_of([&] {
-          for (std::size_t b = 0; b < batch; ++b) {
-            preprocess(scene, builder, config, slots, leaf_spheres);
-            benchmark::DoNotOptimize(slots.data());
-            benchmark::DoNotOptimize(leaf_spheres.data());
-            benchmark::ClobberMemory();
-          }
-        });
-        break;
-    }
-    state.SetIterationTime(seconds / double(batch));
+    state.SetIterationTime(builds(scene, builder, config, mode, slots, leaf_spheres, batch) /
+                           double(batch));
   }
   state.counters["n"] = double(n);
   state.counters["builds_per_reading"] = double(batch);

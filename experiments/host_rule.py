@@ -8,9 +8,9 @@ the two): in two quick runs of homework_table and traversal, the repetitions mor
 their benchmark's best had it at 1.95 times its best (median; a quarter under 1.85), the others
 at 1.02 (three quarters under 1.07). The shared-cache chase does not follow the spells (1.09
 times its best in those repetitions, 1.06 in the others), nor does the arithmetic chain: both
-are recorded, neither judged. Another process on
-the same CPU shows in the involuntary context switches; a hypervisor that takes the CPU away, in
-the steal time. A repetition is disturbed when any of these says so.
+are recorded, neither judged. Another process on the same CPU shows in the involuntary context
+switches; a hypervisor that takes the CPU away, in the steal time. A repetition is disturbed
+when any of these says so.
 """
 from __future__ import annotations
 
@@ -38,7 +38,8 @@ RULE_TEXT = (f"a repetition is disturbed when the branch-predictor calibration j
              f"it saw more than {SWITCHES_PER_SECOND:g} involuntary context switches a second "
              f"(and at least {MIN_SWITCHES}), or steal time above {STEAL_SHARE:.0%} of it; a "
              f"process with more than {REPLACE_SHARE:.0%} of its repetitions disturbed is run "
-             f"again, within the budget")
+             f"again, within the budget, judged once more against the best of all the "
+             f"experiment's processes when they have all run")
 
 
 def quantile(values: Sequence[float], q: float) -> float:

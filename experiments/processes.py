@@ -44,6 +44,11 @@ def interleaved(exps: Sequence[tuple[Experiment, Path]], profile: str) -> list[J
     return [Job(e, p, k) for k in range(most) for e, p in exps if k < e.profiles[profile].processes]
 
 
+def next_index(jobs: Sequence[Job], exp: Experiment) -> int:
+    """The number of another process of `exp`: past every one planned or queued so far."""
+    return 1 + max(j.index for j in jobs if j.exp.name == exp.name)
+
+
 def cpus_for(exp: Experiment, profile: str, available: Sequence[int]) -> list[int]:
     """The CPUs a process is pinned to: as many as the most threads it runs (the `threads`
     flag's largest value, else 1), the last ones of those the runner may use (the first CPU
@@ -123,20 +128,40 @@ class ExperimentRuns:
     def kept(self) -> list[Process]:
         return [p for p in self.processes if p.status == KEPT]
 
+    def _budget(self) -> int:
+        return host_rule.replace_budget(self.exp.profiles[self.profile].processes)
+
+    def _judge(self, process: Process, best: float) -> bool:
+        """Counts the process's disturbed repetitions against `best`; marks it replaced and
+        returns True when there are too many and the budget allows another run."""
+        flags = host_rule.disturbed(process.entries, best)
+        process.disturbed = sum(flags)
+        if process.disturbed > host_rule.REPLACE_SHARE * len(flags) and self.replaced < self._budget():
+            process.status = REPLACED
+            self.replaced += 1
+            return True
+        return False
+
+    def _best(self) -> float:
+        return host_rule.best_calibration([e for p in self.processes if probed(p.entries)
+                                           for e in p.entries])
+
     def add(self, process: Process) -> bool:
         """Adds a finished process; True when it is to be replaced by another run of it."""
         self.processes.append(process)
         if not probed(process.entries):
             return False
-        best = host_rule.best_calibration([e for p in self.processes for e in p.entries])
-        flags = host_rule.disturbed(process.entries, best)
-        process.disturbed = sum(flags)
-        budget = host_rule.replace_budget(self.exp.profiles[self.profile].processes)
-        if process.disturbed > host_rule.REPLACE_SHARE * len(flags) and self.replaced < budget:
-            process.status = REPLACED
-            self.replaced += 1
-            return True
-        return False
+        return self._judge(process, self._best())
+
+    def rejudge(self) -> int:
+        """Once every process has run: judges the kept ones again against the best of all (a
+        process that ran through a slow spell of minutes was judged against its own, slow,
+        best when it ended); returns how many more are to run."""
+        judged = [p for p in self.kept() if probed(p.entries)]
+        if not judged:
+            return 0
+        best = self._best()
+        return sum(self._judge(p, best) for p in judged)
 
     def complete(self) -> bool:
         return len(self.kept()) == self.exp.profiles[self.profile].processes

@@ -13,8 +13,8 @@ sys.path.insert(0, str(HERE))
 sys.path.insert(0, str(HERE.parent))
 import host_rule  # noqa: E402
 from faults import fake_bench  # noqa: E402
-from processes import (KEPT, REPLACED, ExperimentRuns, Process, cpus_for, interleaved,  # noqa: E402
-                       parse_process)
+from processes import (KEPT, REPLACED, ExperimentRuns, Job, Process, cpus_for,  # noqa: E402
+                       interleaved, next_index, parse_process)
 from results_check import check_merged  # noqa: E402
 from spec import Experiment, ExperimentError, Profile  # noqa: E402
 
@@ -38,6 +38,9 @@ def test_processes_run_round_robin_each_experiment_its_own_count() -> None:
     assert [(j.exp.name, j.index) for j in jobs][:3] == [("a", 0), ("b", 0), ("c", 0)]
     assert all(j.path == Path(f"{j.exp.name}.json") for j in jobs)
     assert [j.label for j in interleaved(exps[1:2], "quick")] == ["b #1", "b #2"]
+    assert next_index(jobs, exps[0][0]) == 3 and next_index(jobs, exps[2][0]) == 4
+    jobs.append(Job(exps[0][0], Path("a.json"), 3))
+    assert next_index(jobs, exps[0][0]) == 4
 
 
 @pytest.mark.parametrize("threads, available, cpus", [
@@ -104,6 +107,28 @@ def test_a_slow_host_is_judged_against_the_best_of_every_process_so_far() -> Non
     assert host_rule.disturbed(process(1, calibration=100.0).entries) == [False] * TOTAL
     assert got.add(process(1, calibration=100.0)) is True
     assert got.processes[1].disturbed == TOTAL
+
+
+def test_a_process_slow_throughout_is_judged_again_against_the_best_of_all() -> None:
+    got = runs(3)
+    assert got.add(process(0, calibration=100.0)) is False  # its own best: nothing disturbed
+    assert got.add(process(1, calibration=50.0)) is False
+    assert got.add(process(2, calibration=50.0)) is False
+    assert got.complete() and got.processes[0].disturbed == 0
+    assert got.rejudge() == 1
+    assert got.processes[0].status == REPLACED and got.processes[0].disturbed == TOTAL
+    assert not got.complete()
+    assert got.add(process(3, calibration=50.0)) is False
+    assert got.complete() and got.rejudge() == 0
+
+
+def test_judging_again_spends_the_same_budget() -> None:
+    got = runs(2)
+    assert got.add(process(0, calibration=100.0)) is False
+    assert got.add(process(1, disturbed=TOTAL)) is True  # slow against process 0: one spent
+    assert got.add(process(2, calibration=50.0)) is False
+    assert got.rejudge() == 0  # process 0 is slow against 50, but the budget of 1 is spent
+    assert got.processes[0].status == KEPT and got.processes[0].disturbed == TOTAL
 
 
 def test_the_replace_budget_keeps_a_disturbed_process_once_spent() -> None:

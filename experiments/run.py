@@ -35,8 +35,8 @@ from analysis.util.atomic import write_atomic  # noqa: E402
 import children  # noqa: E402
 from measure_lock import DEFAULT_LOCK, measuring  # noqa: E402
 from progress import RunProgress  # noqa: E402
-from processes import (ExperimentRuns, Job, available_cpus, cpus_for, interleaved, now_iso,  # noqa: E402
-                       parse_process, probed, runner_aside)
+from processes import (ExperimentRuns, Job, available_cpus, cpus_for, interleaved, next_index,  # noqa: E402
+                       now_iso, parse_process, probed, runner_aside)
 from spec import MIN_REPETITIONS, Experiment, ExperimentError, load_experiment  # noqa: E402
 import process_times  # noqa: E402
 import temps  # noqa: E402
@@ -229,12 +229,18 @@ def measure_all(args: argparse.Namespace, exps: list[tuple[Experiment, Path]], c
             job = jobs[at]
             at += 1
             experiment = runs[job.exp.name]
-            if run_job(job, experiment, args, progress):
-                again = Job(job.exp, job.path, job.index + experiment.exp.profiles[args.profile].processes)
+            more = 1 if run_job(job, experiment, args, progress) else 0
+            if not more and experiment.complete():
+                more = experiment.rejudge()
+                if more:
+                    progress.say(f"{job.exp.name}: {more} of its processes disturbed against the "
+                                 "best of all: run again")
+                else:
+                    write_results(experiment, args.results, progress)
+            for _ in range(more):
+                again = Job(job.exp, job.path, next_index(jobs, job.exp))
                 jobs.append(again)
                 progress.names.append(again.label)
-            elif experiment.complete():
-                write_results(experiment, args.results, progress)
 
 
 def main(argv: list[str]) -> int:

@@ -29,11 +29,14 @@ FAKE_BINARY = textwrap.dedent("""\
     if probe:
         first = not os.path.exists(probe)
         open(probe, "a").write("ran\\n")
+        # FAKE_SLOW: the first process runs through a slow spell (its calibration twice the
+        # others'), not another process on its CPU.
+        slow = os.environ.get("FAKE_SLOW") == "1"
         host = {"host_started_s": 0.1, "host_wall_s": 0.02, "host_calibration_compute_ns": 100.0,
                 "host_calibration_cache_ns": 50.0, "host_calibration_memory_ns": 90.0,
-                "host_calibration_branch_ns": 30.0,
+                "host_calibration_branch_ns": 60.0 if first and slow else 30.0,
                 "host_steal_s": 0.0, "host_idle_s": 0.0,
-                "host_involuntary_switches": 500 if first else 0}
+                "host_involuntary_switches": 500 if first and not slow else 0}
     names = ["BM_Build/n:10", "BM_Build/n:100"]
     print(f"timing {len(names)} benchmarks x {reps} repetitions, in random order", file=sys.stderr)
     entries = []
@@ -117,6 +120,22 @@ def test_a_process_the_host_disturbed_runs_again_and_stays_in_the_file(tmp_path:
             in result.stderr)
     assert "== experiment 3 of 3, alpha #3: " in result.stderr
     assert f"wrote {tmp_path / 'results' / 'alpha.json'} (2 processes, 1 run again)" in result.stderr
+    written = tmp_path / "results" / "alpha.json"
+    check_results(written, load_experiment(a), "quick")
+    listed = json.loads(written.read_text())["bvhlab_processes"]
+    assert [(p["index"], p["status"], p["disturbed"]) for p in listed] == \
+        [(0, "replaced", 6), (1, "kept", 0), (2, "kept", 0)]
+
+
+def test_a_process_slow_throughout_runs_again_once_the_others_show_the_host_faster(
+        tmp_path: Path) -> None:
+    a = experiment(tmp_path, "alpha")
+    result = run_py(tmp_path, a, env={"FAKE_PROBE": str(tmp_path / "probe.log"), "FAKE_SLOW": "1"})
+    assert result.returncode == 0, result.stderr
+    assert "== experiment 1 of 2, alpha #1: 6/6 repetitions, 2/2 benchmarks, 0:00; 0 of 6" \
+        in result.stderr  # against its own best, nothing was disturbed
+    assert "alpha: 1 of its processes disturbed against the best of all: run again" in result.stderr
+    assert starts(result.stderr) == ["alpha #1", "alpha #2", "alpha #3"]
     written = tmp_path / "results" / "alpha.json"
     check_results(written, load_experiment(a), "quick")
     listed = json.loads(written.read_text())["bvhlab_processes"]

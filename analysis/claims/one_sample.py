@@ -50,7 +50,7 @@ def _row_text(r) -> str:
              f"builds {fmt.ratio(r.build_ratio)} as long" if r.build_ratio_lo > 1 else
              "builds as fast, within the interval")
     return (f"{r.builder} ({build}) {t1.words(r)}: {fmt.ratio_ci(r.total, r.total_lo, r.total_hi)}"
-            f", k* = {t1.k_ci_text(r)}")
+            f", k* = {tb.k_ci_text(r)}")
 
 
 def _costly(t: pd.DataFrame) -> str:

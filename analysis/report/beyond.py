@@ -3,6 +3,8 @@ scene families and break-even. Each a figure, a table of medians with 95% interv
 generated verdict (and, where the project set speed goals, a checklist of them met or missed)."""
 from __future__ import annotations
 
+import pandas as pd
+
 from analysis.claims.claim import Claim
 from analysis.figures import break_even as fig_break_even
 from analysis.figures import embree as fig_embree
@@ -65,9 +67,26 @@ def threads(inp: Inputs, claims: dict[str, Claim], part: Part) -> list[str]:
             "**Speed goal**:", "", goals.checklist(table_threads.goals_of(t))]
 
 
+def _same_traversal(frame, families: tuple[str, ...], part: Part) -> list[str]:
+    tables = [table_break_even.table(frame, families, traversal=t)
+              for t in table_break_even.same_traversals(frame)]
+    tables = [t for t in tables if len(t)]
+    if not tables:
+        return []
+    t = pd.concat(tables, ignore_index=True)
+    return ["Each tree at its fastest traversal mixes the tree with how it is traced: the "
+            "homework tree one ray at a time, the others by packets. The same families with every "
+            f"tree at one traversal, against the homework tree laid out as a BVH "
+            f"({table_break_even.SAME_TRAVERSAL_BASELINE}: the same tree and images, traced as "
+            "the others are):", "",
+            part.table(table_break_even.SAME_TRAVERSAL_NAME, table_break_even.markdown(t)), "",
+            f"**Verdict**: {table_break_even.verdict(t)}", ""]
+
+
 def break_even(inp: Inputs, claims: dict[str, Claim], part: Part) -> list[str]:
-    t = table_break_even.table(inp.ours.frame("scene_families"),
-                               inp.ours.registries("scene_families").scene_families)
+    frame = inp.ours.frame("scene_families")
+    families = inp.ours.registries("scene_families").scene_families
+    t = table_break_even.table(frame, families)
     c = claims["i"]
     return ["The homework tree against better builders on each scene family: cold builds (from "
             "the spheres' boxes to the traceable structure) and one image of primary rays (1 "
@@ -78,6 +97,7 @@ def break_even(inp: Inputs, claims: dict[str, Claim], part: Part) -> list[str]:
             *_show(part, table_break_even, fig_break_even, t,
                    "Total time against samples per pixel"), "",
             f"**Verdict**: {table_break_even.verdict(t)}", "",
+            *_same_traversal(frame, families, part),
             f"**Verdict on (i), \"{c.hypothesis}\"**: *{c.verdict}*. {c.sentence}"]
 
 

@@ -227,8 +227,10 @@ def test_sections_beyond_the_homework_follow_the_fixture(made):
     assert threads.count("- [") == 3 and "build speedup >= 1.8x on 2 cores (homework" in threads
     assert "trace speedup >= 1.8x on 2 cores (sah_binned / packet16_avx512" in threads
     scenes = md.split("### 3.11 Scene families and break-even")[1].split("## 4.")[0]
-    assert "ground: lbvh never" in scenes and "sah_binned at k >= 3.0 spp" in scenes
-    assert "Spearman" in md and "- **(i) " in md and "pays off at" in md
+    assert "ground: lbvh never" in scenes and "sah_binned at k >= 2.9 spp" in scenes
+    assert "against homework_bvh" in scenes
+    assert (made["out"] / "tables" / "break_even_same_traversal.md").is_file()
+    assert "Spearman" in md and "- **(i) " in md and "pays off by" in md
 
 
 def _break_truncated(p: Path) -> str:

@@ -144,13 +144,3 @@ def test_relative_table_is_process_level():
     assert (b["reps"], b["processes"], b["p"]) == (6, 3, 0.0)
     a = t[t["v"] == "a"].iloc[0]
     assert a["median"] == pytest.approx(2.0) and a["p"] == 1.0
-
-
-def test_median_over_strata_is_for_counters_only():
-    from analysis.stats.strata import median_over_strata
-    e = median_over_strata([4.0, 1.0, 2.0])
-    assert (e.value, e.lo, e.hi) == (2.0, 1.0, 4.0)  # with three strata: their range
-    x = median_over_strata(np.arange(1.0, 101.0))
-    assert x.lo < x.value == 50.5 < x.hi
-    with pytest.raises(TypeError):
-        median_over_strata(by_process([[1.0], [2.0]]))

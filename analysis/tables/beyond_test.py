@@ -12,6 +12,7 @@ from analysis.claims.structure import claim_i
 from analysis.conftest import QUICK
 from analysis.load.benchmark_file import load_file
 from analysis.stats import goals
+from analysis.stats.verdicts import OUTCOMES
 from analysis.tables import break_even as table_break_even
 from analysis.tables import embree as table_embree
 from analysis.tables import expected
@@ -129,13 +130,39 @@ def test_break_even_formula_and_cases():
     assert table_break_even.k_text(0.0).startswith("0")
 
 
+def test_every_tree_at_one_traversal_against_the_homework_tree_as_a_bvh():
+    loaded = _loaded("scene_families")
+    traversals = table_break_even.same_traversals(loaded.frame)
+    assert traversals  # the quick run traces homework_bvh by packets
+    t = table_break_even.table(loaded.frame, loaded.registries.scene_families,
+                               traversal=traversals[0])
+    assert set(t["traversal"]) == {traversals[0]} and set(t["baseline"]) == {"homework_bvh"}
+    assert "homework" not in set(t["builder"])  # the homework layout has no BVH traversal
+    base = t[t["builder"] == "homework_bvh"]
+    assert (base["trace_ratio"] == 1.0).all() and base["k_star"].isna().all()
+    for at in table_break_even.largest(t).values():
+        assert not at["builder"].map(table_break_even.is_homework_tree).any()
+    assert table_break_even.is_homework_tree("homework_bvh + collapse")
+    assert not table_break_even.is_homework_tree("sah_binned + collapse")
+    assert "homework_bvh" in table_break_even.markdown(t).splitlines()[0]
+
+
+def _better(frame, family: str):
+    return (frame["family"] == family) & ~frame["builder"].map(table_break_even.is_homework_tree)
+
+
 def test_claim_i_follows_the_numbers():
     loaded = _loaded("scene_families")
     sf, registries = loaded.frame, loaded.registries
-    assert claim_i({"scene_families": sf}, registries).verdict == "supported"
+    assert claim_i({"scene_families": sf}, registries).verdict in OUTCOMES
+    fast = sf.copy()
+    for family in ("BM_Trace", "BM_Build"):  # ten times faster to build and to trace, anywhere
+        fast.loc[_better(fast, family), "seconds"] *= 0.1
+    c = claim_i({"scene_families": fast}, registries)
+    assert c.verdict == "supported", c.sentence
+    assert "every tree at" in c.sentence and "against the homework tree as a BVH" in c.sentence
     slow = sf.copy()
-    better = (slow["family"] == "BM_Trace") & (slow["builder"] != "homework")
-    slow.loc[better, "seconds"] *= 10  # no better tree traces faster anywhere
+    slow.loc[_better(slow, "BM_Trace"), "seconds"] *= 10  # no better tree traces faster anywhere
     c = claim_i({"scene_families": slow}, registries)
     assert c.verdict == "refuted" and "no better builder traces at least 2.0% faster" in c.sentence
 

@@ -1,8 +1,13 @@
 """reports/tables/break_even.md: per scene family, each builder's cold build B (everything from
 the spheres' boxes to the traceable structure) and one 512x512 image of primary rays T (1 spp)
 at its fastest traversal; the break-even k* = (B_x − B_homework) / (T_homework − T_x) images
-after which builder x has paid for its build; and the modelled total B + k·T for k samples per
-pixel (k images of primary rays cost k times one)."""
+after which builder x has paid for its build, with Fieller's interval; and the modelled total
+B + k·T for k samples per pixel (k images of primary rays cost k times one).
+
+Each tree at its fastest traversal mixes the tree with the way it is traced (the homework tree
+one ray at a time, the others by packets). reports/tables/break_even_same_traversal.md takes
+that apart: every tree at one traversal, against the homework tree laid out as a BVH
+(homework_bvh: the same tree and images, traced by every BVH traversal)."""
 from __future__ import annotations
 
 import math
@@ -14,7 +19,11 @@ from analysis.load.registries import ordered
 from analysis.util import fmt
 
 NAME = "break_even"
+SAME_TRAVERSAL_NAME = "break_even_same_traversal"
 BASELINE = "homework"
+SAME_TRAVERSAL_BASELINE = "homework_bvh"
+# The homework's tree, however laid out: never the better structure sought.
+HOMEWORK_TREES = (BASELINE, SAME_TRAVERSAL_BASELINE)
 SPP = (1, 4, 16, 64)
 
 
@@ -32,40 +41,64 @@ def _fastest(trace: pd.DataFrame) -> tuple[str, pd.Series]:
     return trav, trace.loc[trace["traversal"] == trav, "seconds"]
 
 
+def _trace_at(trace: pd.DataFrame, traversal: str | None) -> tuple[str, pd.Series] | None:
+    """A builder's trace: at its fastest traversal, or at `traversal` (None without it)."""
+    if traversal is None:
+        return _fastest(trace)
+    at = trace.loc[trace["traversal"] == traversal, "seconds"]
+    return (traversal, at) if len(at) else None
+
+
 def families(df: pd.DataFrame, registry: tuple[str, ...]) -> list[str]:
     """The scene families present, in registry order."""
     return ordered(df["scene"], registry)
 
 
-def table(df: pd.DataFrame, scene_families: tuple[str, ...],
-          level: float = stats.LEVEL) -> pd.DataFrame:
-    """scene_families: the registry, for the order of the rows; level: of the trace ratio's
-    interval (a claim over many rows asks for its Bonferroni level), the others are at 95%."""
+def baseline_of(traversal: str | None) -> str:
+    return BASELINE if traversal is None else SAME_TRAVERSAL_BASELINE
+
+
+def table(df: pd.DataFrame, scene_families: tuple[str, ...], level: float = stats.LEVEL,
+          traversal: str | None = None) -> pd.DataFrame:
+    """scene_families: the registry, for the order of the rows; level: of the trace ratio's and
+    k*'s intervals (a claim over many rows asks for its Bonferroni level), the others are at
+    95%. traversal: every tree at that traversal against homework_bvh, instead of each at its
+    fastest against the homework tree."""
+    base_name = baseline_of(traversal)
     rows = []
     for scene in families(df, scene_families):
         for n in sorted(set(df.loc[df["scene"] == scene, "n"])):
             at = df[(df["scene"] == scene) & (df["n"] == n)]
             build = {b: g["seconds"] for b, g in at[at["family"] == "BM_Build"].groupby("builder")}
-            trace = {b: _fastest(g) for b, g in at[at["family"] == "BM_Trace"].groupby("builder")}
-            if BASELINE not in build or BASELINE not in trace:
+            trace = {b: x for b, g in at[at["family"] == "BM_Trace"].groupby("builder")
+                     if (x := _trace_at(g, traversal)) is not None}
+            if base_name not in build or base_name not in trace:
                 continue
-            bh, th = build[BASELINE], trace[BASELINE][1]
-            builders = sorted(set(build) & set(trace), key=lambda b: (b != BASELINE, b))
+            bh, th = build[base_name], trace[base_name][1]
+            builders = sorted(set(build) & set(trace), key=lambda b: (b != base_name, b))
             for builder in builders:
                 b, (trav, t) = build[builder], trace[builder]
                 eb, et, r = stats.median_ci(b), stats.median_ci(t), stats.ratio_ci(t, th, level)
+                ks = stats.Estimate(math.nan, math.nan, math.nan) if builder == base_name \
+                    else k_star_ci(b, t, bh, th, level)
                 row = {"scene": scene, "n": int(n), "builder": builder, "traversal": trav,
+                       "baseline": base_name,
                        "build": eb.value, "build_lo": eb.lo, "build_hi": eb.hi,
                        "trace": et.value, "trace_lo": et.lo, "trace_hi": et.hi,
                        "trace_ratio": r.value, "trace_ratio_lo": r.lo, "trace_ratio_hi": r.hi,
-                       "k_star": math.nan if builder == BASELINE else break_even(
-                           eb.value, et.value, stats.median(bh), stats.median(th))}
+                       "k_star": ks.value, "k_star_lo": ks.lo, "k_star_hi": ks.hi}
                 for k in SPP:
                     e = stats.weighted_sum_ci(b, t, k)
                     row.update({f"total_{k}": e.value, f"total_{k}_lo": e.lo,
                                 f"total_{k}_hi": e.hi})
                 rows.append(row)
     return pd.DataFrame(rows)
+
+
+def same_traversals(df: pd.DataFrame) -> list[str]:
+    """The traversals homework_bvh was traced by, in the order first measured."""
+    at = df[(df["family"] == "BM_Trace") & (df["builder"] == SAME_TRAVERSAL_BASELINE)]
+    return list(dict.fromkeys(at["traversal"].astype(str)))
 
 
 def k_text(k: float) -> str:
@@ -76,29 +109,44 @@ def k_text(k: float) -> str:
     return "0 (builds faster too)" if k == 0 else fmt.sig(k)
 
 
+def k_ci_text(r) -> str:
+    """k* with its interval: unbounded where the trace saving is not distinguishable from none."""
+    if math.isinf(r.k_star) or (r.k_star == 0 and r.k_star_hi == 0):
+        return k_text(r.k_star)
+    if math.isnan(r.k_star_lo):
+        return f"{k_text(r.k_star)} [unbounded]"
+    return f"{k_text(r.k_star)} [{fmt.sig(r.k_star_lo)}, {fmt.sig(r.k_star_hi)}]"
+
+
 def markdown(t: pd.DataFrame) -> str:
+    base_name = str(t["baseline"].iloc[0]) if len(t) else BASELINE
     header = ["family", "N", "builder", "traversal", "build B (cold)", "trace T (1 spp)",
-              f"T ÷ {BASELINE}", "break-even k* (spp)"] + [f"B + {k}·T" for k in SPP]
+              f"T ÷ {base_name}", "break-even k* (spp)"] + [f"B + {k}·T" for k in SPP]
     rows = []
     for r in t.itertuples():
         d = r._asdict()
-        base = r.builder == BASELINE
+        base = r.builder == r.baseline
         rows.append([r.scene, fmt.count(r.n), r.builder, r.traversal,
                      fmt.seconds_ci(r.build, r.build_lo, r.build_hi),
                      fmt.seconds_ci(r.trace, r.trace_lo, r.trace_hi),
                      "1" if base else fmt.ratio_ci(r.trace_ratio, r.trace_ratio_lo, r.trace_ratio_hi),
-                     "baseline" if base else k_text(r.k_star)]
+                     "baseline" if base else k_ci_text(r)]
                     + [fmt.seconds_ci(d[f"total_{k}"], d[f"total_{k}_lo"], d[f"total_{k}_hi"])
                        for k in SPP])
     return fmt.markdown_table(header, rows, align="llll" + "r" * (4 + len(SPP)))
 
 
+def is_homework_tree(builder: str) -> bool:
+    """The homework tree, as its own layout, as a BVH, or that BVH collapsed ("X + collapse")."""
+    return builder.split(" + ")[0] in HOMEWORK_TREES
+
+
 def largest(t: pd.DataFrame) -> dict[str, pd.DataFrame]:
-    """Each family's better builders at its largest N."""
+    """Each family's better builders (not the homework tree in either layout) at its largest N."""
     out = {}
     for scene in dict.fromkeys(t["scene"]):
         at = t[t["scene"] == scene]
-        at = at[(at["n"] == at["n"].max()) & (at["builder"] != BASELINE)]
+        at = at[(at["n"] == at["n"].max()) & ~at["builder"].map(is_homework_tree)]
         if not at.empty:
             out[scene] = at
     return out
@@ -123,7 +171,8 @@ def verdict(t: pd.DataFrame) -> str:
     parts = [f"{scene}: " + ", ".join(when(r) for r in at.itertuples())
              for scene, at in largest(t).items()]
     n = fmt.count(t["n"].max())
-    return (f"When a better tree pays for its build, at each family's largest N (up to {n}): "
+    return (f"When a better tree pays for its build against {t['baseline'].iloc[0]}, at each "
+            f"family's largest N (up to {n}): "
             + "; ".join(parts) + ". The totals are a model: k images of primary rays are taken "
             "to cost k times one; secondary rays, less coherent, are not measured.")
 

@@ -68,22 +68,12 @@ def words(r) -> str:
     return "the interval cannot tell"
 
 
-def k_ci_text(r) -> str:
-    if math.isinf(r.k_star):
-        return "never"
-    if r.k_star == 0 and r.k_star_hi == 0:
-        return tb.k_text(0.0)
-    if math.isnan(r.k_star_lo):
-        return f"{tb.k_text(r.k_star)} [unbounded]"
-    return f"{tb.k_text(r.k_star)} [{fmt.sig(r.k_star_lo)}, {fmt.sig(r.k_star_hi)}]"
-
-
 def markdown(t: pd.DataFrame) -> str:
     level = f"{100 * t['level'].iloc[0]:.4g}%" if len(t) else "95%"
     header = ["family", "N", "builder", "traversal", f"build ÷ {tb.BASELINE}",
               f"build + 1 image ÷ {tb.BASELINE} [{level}]", f"k* (spp) [{level}]", "at 1 spp"]
     rows = [[r.scene, fmt.count(r.n), r.builder, r.traversal,
              fmt.ratio_ci(r.build_ratio, r.build_ratio_lo, r.build_ratio_hi),
-             fmt.ratio_ci(r.total, r.total_lo, r.total_hi), k_ci_text(r), words(r)]
+             fmt.ratio_ci(r.total, r.total_lo, r.total_hi), tb.k_ci_text(r), words(r)]
             for r in t.itertuples()]
     return fmt.markdown_table(header, rows, align="llllrrrl")

@@ -109,7 +109,10 @@ int run(int argc, char** argv) {
   json.add("width", r.camera.width).add("height", r.camera.height);
   json.add("builder", r.builder_name).add("cutoff", uint64_t{r.config.cutoff});
   json.add("cutoff_from", r.cutoff_from);
-  if (r.bvh_builder != nullptr) json.add("leaf_size", uint64_t{r.bvh_config.max_leaf_size});
+  if (r.bvh_builder != nullptr) {
+    const uint32_t fixed = r.bvh_builder->fixed_leaf_size;
+    json.add("leaf_size", uint64_t{fixed != 0 ? fixed : r.bvh_config.max_leaf_size});
+  }
   json.add("traversal", accel->traversal).add("slab", accel->slab).add("threads", r.threads);
   json.add("build_seconds", accel->build_seconds).add("trace_seconds", trace_seconds);
   json.add("checksum", checksum(frame.hits)).add("hit_pixels", hit_pixels(frame.hits));

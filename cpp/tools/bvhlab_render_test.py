@@ -60,6 +60,14 @@ def test_explicit_bvhs_give_the_same_image(args: list[str]) -> None:
     assert json.loads(result.stdout)["checksum"] == 3728103
 
 
+@pytest.mark.parametrize("builder, leaf_size", [("homework_bvh", 1), ("sah_binned", 8)])
+def test_the_report_gives_the_leaf_size_the_builder_used(builder: str, leaf_size: int) -> None:
+    result = render("--spheres", "100", "--builder", builder)
+    assert result.returncode == 0, result.stderr
+    report = json.loads(result.stdout)
+    assert report["leaf_size"] == leaf_size and report["checksum"] == 3728103
+
+
 def embree_built() -> bool:
     return bool(json.loads(render("--list").stdout)["embree_traversals"])
 
@@ -129,6 +137,8 @@ def test_list_names_everything_a_script_can_sweep() -> None:
     (["--builder", "lbvh", "--traversal", "binary", "--slab", "smits"], "--slab does not apply"),
     (["--builder", "sah_binned", "--cutoff", "8"], "--cutoff does not apply"),
     (["--leaf-size", "4"], "--leaf-size does not apply"),
+    (["--builder", "homework_bvh", "--leaf-size", "4"],
+     "--leaf-size does not apply: homework_bvh's leaves hold 1 sphere each"),
     (["--bins", "8"], "--bins does not apply"),
     (["--builder", "lbvh", "--bins", "8"], "--bins does not apply"),
     (["--builder", "sah_sweep", "--bins", "8"], "--bins does not apply"),

@@ -141,6 +141,9 @@ void refuse_inapplicable(const Options& opt, const RenderRequest& r) {
   }
   if (r.bvh_builder == nullptr || r.embree)
     refuse("leaf-size", "leaves of several spheres are explicit BVHs', not " + tree + "'s");
+  else if (r.bvh_builder->fixed_leaf_size != 0)
+    refuse("leaf-size", tree + "'s leaves hold " + std::to_string(r.bvh_builder->fixed_leaf_size) +
+                            " sphere each, whatever the option says");
   if (r.builder_name != "sah_binned" || r.embree)
     refuse("bins", "only sah_binned bins, not " + tree);
   if (!opt.given("hierarchy")) refuse("levels", "it chooses what --hierarchy draws");

@@ -112,10 +112,7 @@ def test_thread_speedup():
     assert r.speedup_lo <= r.speedup <= r.speedup_hi
 
 
-def test_break_even_formula_and_cases():
-    assert table_break_even.break_even(3.0, 1.0, 1.0, 2.0) == pytest.approx(2.0)
-    assert table_break_even.break_even(0.5, 1.0, 1.0, 2.0) == 0.0
-    assert math.isinf(table_break_even.break_even(0.5, 2.0, 1.0, 2.0))
+def test_break_even_table_and_cases():
     loaded = _loaded("scene_families")
     families = loaded.registries.scene_families
     t = table_break_even.table(loaded.frame, families)

@@ -27,14 +27,6 @@ HOMEWORK_TREES = (BASELINE, SAME_TRAVERSAL_BASELINE)
 SPP = (1, 4, 16, 64)
 
 
-def break_even(bx: float, tx: float, bh: float, th: float) -> float:
-    """Images after which x's total is below the homework tree's: 0 when x builds no slower and
-    traces faster, inf when it does not trace faster."""
-    if tx >= th:
-        return math.inf
-    return max(0.0, (bx - bh) / (th - tx))
-
-
 def _fastest(trace: pd.DataFrame) -> tuple[str, pd.Series]:
     med = {t: stats.median(g["seconds"]) for t, g in trace.groupby("traversal")}
     trav = str(min(med, key=lambda t: (med[t], t)))
@@ -54,17 +46,13 @@ def families(df: pd.DataFrame, registry: tuple[str, ...]) -> list[str]:
     return ordered(df["scene"], registry)
 
 
-def baseline_of(traversal: str | None) -> str:
-    return BASELINE if traversal is None else SAME_TRAVERSAL_BASELINE
-
-
 def table(df: pd.DataFrame, scene_families: tuple[str, ...], level: float = stats.LEVEL,
           traversal: str | None = None) -> pd.DataFrame:
     """scene_families: the registry, for the order of the rows; level: of the trace ratio's and
     k*'s intervals (a claim over many rows asks for its Bonferroni level), the others are at
     95%. traversal: every tree at that traversal against homework_bvh, instead of each at its
     fastest against the homework tree."""
-    base_name = baseline_of(traversal)
+    base_name = BASELINE if traversal is None else SAME_TRAVERSAL_BASELINE
     rows = []
     for scene in families(df, scene_families):
         for n in sorted(set(df.loc[df["scene"] == scene, "n"])):
@@ -201,9 +189,10 @@ def k_star_ci(bx: pd.Series, tx: pd.Series, bh: pd.Series, th: pd.Series,
               level: float = stats.LEVEL) -> stats.Estimate:
     """k* = mean(B_x − B_h) / mean(T_h − T_x) over the processes the four samples share (each
     process's medians, paired), with Fieller's interval at `level` (t, df = P − 1), clipped at 0
-    as break_even() is. inf (and an interval of inf) when x traces distinguishably slower; a NaN
-    interval when the trace saving is not distinguishable from none (the interval is unbounded)
-    or fewer than two processes are shared."""
+    (a count of images); 0 when x builds no slower and traces faster. inf (and an interval of
+    inf) when x traces distinguishably slower; a NaN interval when the trace saving is not
+    distinguishable from none (the interval is unbounded) or fewer than two processes are
+    shared."""
     import numpy as np
     from scipy import stats as sps
 

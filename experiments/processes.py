@@ -143,7 +143,8 @@ class ExperimentRuns:
         return False
 
     def _best(self) -> float:
-        return host_rule.best_calibration([e for p in self.processes if probed(p.entries)
+        """Over the kept processes, as the analysis takes it (a replaced one is left out)."""
+        return host_rule.best_calibration([e for p in self.kept() if probed(p.entries)
                                            for e in p.entries])
 
     def add(self, process: Process) -> bool:
@@ -161,6 +162,10 @@ class ExperimentRuns:
         if not judged:
             return 0
         best = self._best()
+        for p in judged:
+            p.disturbed = sum(host_rule.disturbed(p.entries, best))
+        # The budget left goes to the most disturbed first.
+        judged.sort(key=lambda p: -p.disturbed / len(p.entries))
         return sum(self._judge(p, best) for p in judged)
 
     def complete(self) -> bool:

@@ -36,7 +36,8 @@ def _scene_verdict(at) -> tuple[str, str, object]:
     if len(paid):
         r = paid.loc[paid["k_star_hi"].idxmin()]
         return stats.SUPPORTED, f"{r.builder} pays off by {_k(r)}", r
-    if (ok["k_star_lo"] > REALISTIC_SPP).all():
+    others_excluded = all(v in (stats.SUPPORTED, stats.REFUTED, stats.EQUIVALENT) for v in vs)
+    if (ok["k_star_lo"] > REALISTIC_SPP).all() and others_excluded:
         return stats.REFUTED, f"only after {REALISTIC_SPP} spp ({best.builder}: {_k(best)})", best
     return (stats.INCONCLUSIVE, f"{best.builder} traces faster, but its k* = {tb.k_ci_text(best)} "
             f"spp is not wholly within {REALISTIC_SPP}", best)
@@ -73,7 +74,8 @@ def _claim_i_measured(frames: Frames, scene_families: tuple[str, ...]) -> Claim 
     scene family's largest N: supported only when every view and family says so."""
     views = [(src, df, t, tb.largest(tb.table(df, scene_families, traversal=t)))
              for src, df, t in _views(frames)]
-    k = sum(len(at) for *_, at_largest in views for at in at_largest.values())
+    # Two intervals a row (its trace ratio and its k*), both needed for "supported".
+    k = 2 * sum(len(at) for *_, at_largest in views for at in at_largest.values())
     if not k:
         return None
     level = stats.bonferroni(k)

@@ -68,13 +68,14 @@ def rep(name: str, r: int, calibration: float = 50.0, switches: int = 0) -> dict
 
 
 def process(index: int, disturbed: int = 0, calibration: float = 50.0,
-            probed: bool = True) -> Process:
+            probed: bool = True, calibrations: list[float] | None = None) -> Process:
     """REPS repetitions of each stand-in benchmark, the first `disturbed` of them by another
-    process on the CPU."""
+    process on the CPU; `calibrations`, one a repetition, instead of the one `calibration`."""
     entries = []
     for name in fake_bench.NAMES:
         for r in range(REPS):
-            e = rep(name, r, calibration, 500 if len(entries) < disturbed else 0)
+            c = calibrations[len(entries)] if calibrations else calibration
+            e = rep(name, r, c, 500 if len(entries) < disturbed else 0)
             entries.append({k: v for k, v in e.items() if probed or not k.startswith("host_")})
     context = fake_bench.document("alpha", REPS)["context"] | {"load_avg": [0.5]}
     return Process(index, [1], "2024-01-01T00:00:00+00:00", 1.0, context,
@@ -129,6 +130,20 @@ def test_judging_again_spends_the_same_budget() -> None:
     assert got.add(process(2, calibration=50.0)) is False
     assert got.rejudge() == 0  # process 0 is slow against 50, but the budget of 1 is spent
     assert got.processes[0].status == KEPT and got.processes[0].disturbed == TOTAL
+
+
+def test_judging_again_gives_the_budget_left_to_the_most_disturbed_first() -> None:
+    got = runs(3)  # a budget of two
+    assert got.add(process(0, disturbed=TOTAL)) is True  # one spent on another process's CPU
+    partly = [80.0] * 4 + [60.0] * (TOTAL - 4)  # against its own best, none above 1.5x
+    assert got.add(process(1, calibrations=partly)) is False
+    assert got.add(process(2, calibration=85.0)) is False  # under 1.5x the best so far
+    assert got.add(process(3, calibration=50.0)) is False
+    # Against 50: process 1 is slow in 4 of 6, process 2 throughout; one run left for them,
+    # and it goes to process 2, though process 1 comes first.
+    assert got.rejudge() == 1
+    assert [(p.index, p.status, p.disturbed) for p in got.processes[1:]] == \
+        [(1, KEPT, 4), (2, REPLACED, TOTAL), (3, KEPT, 0)]
 
 
 def test_the_replace_budget_keeps_a_disturbed_process_once_spent() -> None:

@@ -131,12 +131,11 @@ class ExperimentRuns:
     def _budget(self) -> int:
         return host_rule.replace_budget(self.exp.profiles[self.profile].processes)
 
-    def _judge(self, process: Process, best: float) -> bool:
-        """Counts the process's disturbed repetitions against `best`; marks it replaced and
-        returns True when there are too many and the budget allows another run."""
-        flags = host_rule.disturbed(process.entries, best)
-        process.disturbed = sum(flags)
-        if process.disturbed > host_rule.REPLACE_SHARE * len(flags) and self.replaced < self._budget():
+    def _replace_if_over(self, process: Process) -> bool:
+        """Marks the process replaced and returns True when more than the share of its
+        repetitions were disturbed (`process.disturbed`) and the budget allows another run."""
+        over = process.disturbed > host_rule.REPLACE_SHARE * len(process.entries)
+        if over and self.replaced < self._budget():
             process.status = REPLACED
             self.replaced += 1
             return True
@@ -152,7 +151,8 @@ class ExperimentRuns:
         self.processes.append(process)
         if not probed(process.entries):
             return False
-        return self._judge(process, self._best())
+        process.disturbed = sum(host_rule.disturbed(process.entries, self._best()))
+        return self._replace_if_over(process)
 
     def rejudge(self) -> int:
         """Once every process has run: judges the kept ones again against the best of all (a
@@ -166,7 +166,7 @@ class ExperimentRuns:
             p.disturbed = sum(host_rule.disturbed(p.entries, best))
         # The budget left goes to the most disturbed first.
         judged.sort(key=lambda p: -p.disturbed / len(p.entries))
-        return sum(self._judge(p, best) for p in judged)
+        return sum(self._replace_if_over(p) for p in judged)
 
     def complete(self) -> bool:
         return len(self.kept()) == self.exp.profiles[self.profile].processes

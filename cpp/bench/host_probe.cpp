@@ -107,6 +107,15 @@ double nanoseconds_of(Fn&& fn) {
   return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count();
 }
 
+/* The least of `runs` timings of fn: an interrupt in one is the timer's noise, a slow host
+   slows them all. */
+template <class Fn>
+double least_of(int runs, Fn&& fn) {
+  double least = 1e300;
+  for (int i = 0; i < runs; ++i) least = std::min(least, nanoseconds_of(fn));
+  return least;
+}
+
 }  // namespace
 
 Calibration run_calibration() {
@@ -122,25 +131,15 @@ Calibration run_calibration() {
       benchmark::DoNotOptimize(x);
     }
   });
-  // Once to bring its lines into the caches, whatever the benchmark left there, once timed.
+  // Once to bring its lines into the caches, whatever the benchmark left there, then timed.
   benchmark::DoNotOptimize(chase(cache_ring, 0, kCacheSteps));
-  // The least of three: an interrupt in one is the timer's noise, a slow host slows all three.
-  c.cache_ns = 1e300;
-  for (int i = 0; i < 3; ++i) {
-    c.cache_ns = std::min(c.cache_ns, nanoseconds_of([&] {
-                            benchmark::DoNotOptimize(chase(cache_ring, 0, kCacheSteps));
-                          }));
-  }
+  c.cache_ns = least_of(3, [&] { benchmark::DoNotOptimize(chase(cache_ring, 0, kCacheSteps)); });
   c.memory_ns = nanoseconds_of([&] { memory_at = chase(memory_ring, memory_at, kMemorySteps); });
   benchmark::DoNotOptimize(memory_at);
   // The predictor relearns the bits over a few runs, whatever the benchmark taught it: those
   // are not timed, then the least of five.
   for (int i = 0; i < 3; ++i) benchmark::DoNotOptimize(follow(bits));
-  c.branch_ns = 1e300;
-  for (int i = 0; i < 5; ++i) {
-    c.branch_ns =
-        std::min(c.branch_ns, nanoseconds_of([&] { benchmark::DoNotOptimize(follow(bits)); }));
-  }
+  c.branch_ns = least_of(5, [&] { benchmark::DoNotOptimize(follow(bits)); });
   return c;
 }
 

@@ -194,8 +194,15 @@ def _wait(proc: subprocess.Popen, read_fd: int, write_fd: int,
                 _kill_group(proc.pid)  # what it left behind holds its pipes open
             elif time.monotonic() - ended_at > GRACE:
                 break  # a pipe held by something that left its group: stop reading it
+        if not open_streams:  # only the exit to wait for: wait for it, not for a tick
+            try:
+                proc.wait(timeout=TICK)
+            except subprocess.TimeoutExpired:
+                if on_tick:
+                    on_tick()
+            continue
         try:
-            kind, chunk = events.get(timeout=TICK if open_streams else 0.05)
+            kind, chunk = events.get(timeout=TICK)
         except queue.Empty:
             if on_tick:
                 on_tick()

@@ -130,9 +130,10 @@ HOMEWORK_CUTOFF = 8  # the homework's insertion-sort breakpoint, never this mach
 def _one_run(binary: Path, n: int, cpus: list[int] | None) -> dict:
     """One render as the homework's program did it: build, trace, write the image; no counting.
     The wall time is the runner's clock around /usr/bin/time (whose own %e counts in steps of
-    10 ms, 1.4% of the smallest run here); /usr/bin/time's own start adds well under a
-    millisecond, but the runner notices the exit up to 50 ms late when the child's pipes close
-    before it is reaped (children.py polls its events every 50 ms)."""
+    10 ms, 1.4% of the smallest run here). That clock also counts the runner's own start of the
+    child (fork, the child's pinning before exec, its reader threads) and /usr/bin/time's:
+    /usr/bin/time /bin/true took 20-21 ms so, 3% of the smallest run; once the child's pipes
+    close, children.run waits on its exit rather than polling for it."""
     with tempfile.NamedTemporaryFile("r", suffix=".time") as timing, \
             tempfile.TemporaryDirectory() as images:
         started = time.perf_counter()

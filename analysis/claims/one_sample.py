@@ -45,6 +45,15 @@ def overall(verdicts: list[str]) -> str:
     return stats.INCONCLUSIVE
 
 
+def shown(t: pd.DataFrame, verdict: str) -> pd.Series:
+    """The row that decides the verdict: the lowest total among the rows that refute (or,
+    inconclusive, that cannot tell), or, supported, the one nearest to refuting."""
+    deciding = t[t["verdict"] == verdict] if verdict != stats.SUPPORTED else t
+    if deciding.empty:
+        deciding = t
+    return deciding.loc[deciding["total"].idxmin()]
+
+
 def _row_text(r) -> str:
     build = ("builds faster" if r.build_ratio_hi < 1 else
              f"builds {fmt.ratio(r.build_ratio)} as long" if r.build_ratio_lo > 1 else
@@ -77,7 +86,7 @@ def claim_l(frames: Frames, registries: Registries | None) -> Claim:
         return untested(KEY, exps, f"Not tested: {exps[0]} has no better tree beside the "
                                    "homework tree at a common N.")
     verdict = overall(list(t["verdict"]))
-    best = t.loc[t["total"].idxmin()]
+    best = shown(t, verdict)
     parts = [f"{scene}: " + "; ".join(_row_text(r) for r in at.itertuples())
              for scene, at in t.groupby("scene", sort=False)]
     conclusion = {stats.SUPPORTED: "the homework tree is the fastest, or as fast, at one sample "

@@ -66,3 +66,12 @@ def test_nothing_run_is_not_tested():
     assert claim_l({}, None).verdict == stats.UNTESTED
     only = _scenes({"homework": HOMEWORK})
     assert claim_l({"scene_families": only}, None).verdict == stats.UNTESTED
+
+
+def test_the_row_shown_is_one_that_decides_the_verdict():
+    refutes = _scenes({"homework": HOMEWORK, "lbvh": (0.0005, 0.038)}, scenes=("uniform",))
+    cannot_tell = _scenes({"homework": HOMEWORK, "lbvh": (0.0001, 0.020)}, scenes=("ground",),
+                          processes=1)  # one process: no interval, though its total is lower
+    l = claim_l({"scene_families": pd.concat([refutes, cannot_tell])}, None)
+    assert l.verdict == stats.REFUTED and l.hi < 1 / 1.02
+    assert "uniform" in l.effect

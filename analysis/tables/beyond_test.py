@@ -164,6 +164,16 @@ def test_claim_i_follows_the_numbers():
     assert c.verdict == "refuted" and "no better builder traces at least 2.0% faster" in c.sentence
 
 
+def test_claim_i_is_refuted_when_a_faster_trace_repays_its_build_only_beyond_64_spp():
+    loaded = _loaded("scene_families")
+    costly = loaded.frame.copy()
+    costly.loc[_better(costly, "BM_Trace"), "seconds"] *= 0.1  # every better tree traces faster
+    costly.loc[_better(costly, "BM_Build"), "seconds"] *= 1e5  # but builds for ages
+    c = claim_i({"scene_families": costly}, loaded.registries)
+    assert c.verdict == "refuted", c.sentence
+    assert "only after 64 spp" in c.sentence
+
+
 def test_claim_i_without_break_even_names_builders_beyond_the_homework_tree():
     """Which builders count as better structures comes from the registries the run recorded."""
     loaded = _loaded("embree")

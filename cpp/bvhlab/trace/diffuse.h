@@ -1,0 +1,38 @@
+#pragma once
+// Diffuse secondary rays: what a renderer traces after the primary image, incoherent where the
+// primary rays were coherent. From every pixel whose primary ray hit a sphere, in row-major pixel
+// order, `spp` rays leave the hit point cosine-weighted about the outward normal: directions by
+// Malley's method (a uniform point of the unit disc lifted to the hemisphere), into the
+// orthonormal basis of Duff et al., "Building an Orthonormal Basis, Revisited" (JCGT 2017). The
+// two uniforms of each ray, u1 then u2, come from one SplitMix64 seeded kDiffuseSeed through the
+// scene's float conversion, so the rays are the same on every machine and in any other
+// implementation that follows these steps in float without contractions.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "bvhlab/geom/camera.h"
+#include "bvhlab/geom/hit.h"
+#include "bvhlab/geom/ray.h"
+#include "bvhlab/geom/sphere.h"
+
+namespace bvhlab {
+
+inline constexpr uint64_t kDiffuseSeed = 777;
+
+/* The outward unit normal at `p` on `s`: (p - c) / r, then scaled by 1 / |that|. */
+Vec3 outward_normal(const Sphere& s, Vec3 p);
+
+/* The unit direction of local (sqrt(u2) cos phi, sqrt(u2) sin phi, sqrt(1 - u2)), phi = 2 pi u1,
+   about the unit normal n. */
+Vec3 cosine_direction(Vec3 n, float u1, float u2);
+
+/* The diffuse rays of one image: `image` holds the primary hits row by row from the top (trace.h's
+   Frame) of `camera`'s rays into `spheres` (indexed by Hit::prim). Ray origins are the hit point
+   moved e = 1e-3 min(r, 0.25 / cbrt(N)) along the normal (r the hit sphere's radius), with the
+   interval [0, inf). spp >= 1. */
+std::vector<Ray> diffuse_rays(std::span<const Sphere> spheres, const Camera& camera,
+                              std::span<const Hit> image, int spp);
+
+}  // namespace bvhlab

@@ -70,7 +70,8 @@ if(BVHLAB_WITH_EMBREE)
 endif()
 bvhlab_own_target(bvhlab_traversals)
 
-add_executable(bvhlab-render tools/bvhlab_render.cpp tools/accel.cpp tools/render_request.cpp)
+add_executable(bvhlab-render tools/bvhlab_render.cpp tools/accel.cpp tools/render_request.cpp
+               tools/secondary_request.cpp tools/secondary_trace.cpp)
 target_link_libraries(bvhlab-render PRIVATE bvhlab_io bvhlab_traversals bvhlab_cli bvhlab_build_info
                       $<TARGET_NAME_IF_EXISTS:bvhlab_embree>)
 bvhlab_own_target(bvhlab-render)

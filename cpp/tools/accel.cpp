@@ -125,6 +125,19 @@ bool Accel::trace_counted(const Camera& camera, int threads, Frame& frame, Frame
   return true;
 }
 
+void Accel::trace_rays(const Traversal& traversal, std::span<const Ray> rays, Query query,
+                       std::span<Hit> hits, int threads) const {
+  traversal.trace(tree(), rays, query, hits, threads);
+  fix_leaves(hits);
+}
+
+void Accel::trace_rays_counted(const Traversal& traversal, std::span<const Ray> rays, Query query,
+                               std::span<Hit> hits, std::span<TraversalStats> stats,
+                               int threads) const {
+  traversal.trace_counted(tree(), rays, query, hits, stats, threads);
+  fix_leaves(hits);
+}
+
 std::string traversal_registry_json() {
   const auto boolean = [](bool b) { return std::string(b ? "true" : "false"); };
   std::string out;

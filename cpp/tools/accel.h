@@ -21,6 +21,13 @@ class Accel {
   Frame trace(const Camera& camera, int threads) const;
   /* The image through the counting traversal, with its cost; false where there is none. */
   bool trace_counted(const Camera& camera, int threads, Frame& frame, FrameCost& cost) const;
+  /* Any rays (the secondary ones) through `traversal`, of this structure's kind, on `threads`
+     threads; Hit.leaf indexes leaf_spheres(). With `stats`, through the counting
+     instantiation, each ray's work there (the traversal must count). */
+  void trace_rays(const Traversal& traversal, std::span<const Ray> rays, Query query,
+                  std::span<Hit> hits, int threads) const;
+  void trace_rays_counted(const Traversal& traversal, std::span<const Ray> rays, Query query,
+                          std::span<Hit> hits, std::span<TraversalStats> stats, int threads) const;
   virtual std::span<const Sphere> leaf_spheres() const = 0;
   virtual std::size_t bytes() const = 0;
   virtual uint64_t nodes() const = 0;

@@ -1,5 +1,6 @@
 // bvhlab-render: builds a tree (the homework's, an explicit BVH, or Embree's) over one of the
-// seeded scenes, traces one image and prints what it cost as one JSON object. A failure is one
+// seeded scenes, traces one image (and, if asked, diffuse rays from its hits) and prints what
+// it cost as one JSON object. A failure is one
 // line on stderr and an exit status by its kind (cli/exit_code.h); no file is left half-written.
 
 #include <signal.h>
@@ -20,6 +21,7 @@
 #include "bvhlab/trace/trace.h"
 #include "cli/build_info.h"
 #include "render_request.h"
+#include "secondary_trace.h"
 
 namespace {
 
@@ -95,6 +97,8 @@ int run(int argc, char** argv) {
       throw cli::Failure(cli::ExitCode::verification,
                          "the counted trace disagrees with the timed one: " + diff.summary());
   }
+  const cli::SecondaryResult secondary =
+      r.secondary.any() ? cli::trace_secondary(r, *accel, frame) : cli::SecondaryResult{};
   try {
     write_outputs(files, r, *accel, frame, cost);
   } catch (const OutputError& e) {
@@ -121,6 +125,7 @@ int run(int argc, char** argv) {
   json.add("box_tests_per_ray", r.counts ? double(cost.total.box_tests) / rays : none);
   json.add("sphere_tests_per_ray", r.counts ? double(cost.total.sphere_tests) / rays : none);
   json.add("bytes", r.embree ? none : double(accel->bytes()));
+  cli::add_secondary_json(json, r, secondary);
   json.add("peak_rss_bytes", peak).add("baseline_rss_bytes", baseline_rss);
   json.add("peak_bytes_per_sphere",
            double(peak - std::min(peak, baseline_rss)) / double(r.spheres));

@@ -165,8 +165,9 @@ std::unique_ptr<Options> render_options() {
   auto o = std::make_unique<Options>(
       "bvhlab-render",
       "Builds a tree (the homework's, an explicit BVH, or Embree's) over one of the seeded "
-      "scenes, traces one image, prints what it cost as one JSON object and writes the images "
-      "asked for. Options take their value as --name VALUE or --name=VALUE.");
+      "scenes, traces one image (and, with --secondary, diffuse rays from its hits), prints "
+      "what it cost as one JSON object and writes the images asked for. Options take their "
+      "value as --name VALUE or --name=VALUE.");
   o->value("scene", "uniform", "NAME", "scene family: " + join(scene_names()));
   o->value("spheres", "1000", "N", "number of spheres N");
   o->value("seed", std::to_string(kDefaultSeed), "N", "scene seed (splitmix64)");
@@ -202,6 +203,7 @@ std::unique_ptr<Options> render_options() {
   o->value("heatmap", "", "PATH", "heatmap of box tests per pixel to write" + formats);
   o->value("hierarchy", "", "PATH", "render with the boxes of tree levels drawn over it" + formats);
   o->value("levels", "1,3,5", "LIST", "the tree depths --hierarchy draws, 0 the root");
+  add_secondary_options(*o);
   o->flag("no-counts", "skip the second, counting trace (box tests per ray, heatmap)");
   o->flag("list", "print the scenes, builders, traversals and box tests as JSON, and stop");
   o->flag("version", "print the version and the commit this program was built from, and stop");
@@ -235,6 +237,7 @@ RenderRequest render_request(const Options& opt) {
     require_known("traversal", r.traversal, traversal_names());
   }
   r.slab = opt.text("slab");
+  r.secondary = secondary_request(opt, r.traversal, r.slab);
   r.bvh_config.max_leaf_size = uint32_t(opt.integer("leaf-size", 1, BvhConfig::kMaxLeafSize));
   r.bvh_config.bins = uint32_t(opt.integer("bins", BvhConfig::kMinBins, BvhConfig::kMaxBins));
   r.scene = find_scene_family(opt.text("scene"));
@@ -258,8 +261,12 @@ RenderRequest render_request(const Options& opt) {
   if (r.builder == nullptr && !r.hierarchy.empty())
     throw UsageError("--hierarchy draws the homework's tree, not " + r.builder_name + "'s");
   check_outputs(r);
-  const uint64_t needed = estimate_render_bytes(r.spheres, bytes_per_sphere(r), r.camera.width,
-                                                r.camera.height, r.counts);
+  const uint64_t secondary_rays =
+      uint64_t(r.camera.width) * uint64_t(r.camera.height) * uint64_t(r.secondary.spp);
+  const uint64_t needed =
+      estimate_render_bytes(r.spheres, bytes_per_sphere(r), r.camera.width, r.camera.height,
+                            r.counts) +
+      secondary_rays * (sizeof(Ray) + 2 * sizeof(Hit) + (r.counts ? sizeof(TraversalStats) : 0));
   const auto available = available_memory_bytes();
   if (available && needed > *available)
     throw Failure(ExitCode::out_of_memory,
@@ -284,6 +291,7 @@ std::string list_json() {
          ", \"bvh_traversals\": " + json_names(bvh_traversal_names()) +
          ", \"embree_traversals\": " + json_names(kEmbreeTraversals) +
          ", \"traversal_registry\": " + traversal_registry_json() +
+         ", \"secondary_traversals\": " + json_names(secondary_traversal_names()) +
          ", \"slabs\": " + json_names(slab_names()) + ", \"registries\": " + registries_json() +
          "}";
 }

@@ -13,6 +13,7 @@
 #include "bvhlab/io/atomic_file.h"
 #include "bvhlab/scene/scene_family.h"
 #include "cli/options.h"
+#include "secondary_request.h"
 
 namespace bvhlab::cli {
 
@@ -34,6 +35,7 @@ struct RenderRequest {
   bool counts;
   std::string out, heatmap, hierarchy;
   std::vector<int> levels;
+  SecondaryRequest secondary;
 };
 
 /* The options bvhlab-render takes, with their defaults, and the help text's account of the JSON

@@ -24,6 +24,7 @@ class JsonObject {
     out << value;
     return raw(key, out.str());
   }
+  JsonObject& null(std::string_view key) { return raw(key, "null"); }
   std::string str() const { return "{" + body_ + "}"; }
 
   static std::string quoted(std::string_view s) {

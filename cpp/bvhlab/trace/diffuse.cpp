@@ -28,12 +28,12 @@ Vec3 cosine_direction(Vec3 n, float u1, float u2) {
   return (lx * b1 + ly * b2) + lz * n;
 }
 
-std::vector<Ray> diffuse_rays(std::span<const Sphere> spheres, const Camera& camera,
+std::vector<Ray> diffuse_rays(std::span<const Sphere> leaf_spheres, const Camera& camera,
                               std::span<const Hit> image, int spp) {
   if (spp < 1) throw std::invalid_argument("diffuse rays: spp must be at least 1");
   if (image.size() != std::size_t(camera.width) * std::size_t(camera.height))
     throw std::invalid_argument("diffuse rays: the image does not match the camera");
-  const float scene_radius = uniform_radius(spheres.size());
+  const float scene_radius = uniform_radius(leaf_spheres.size());
   std::size_t hit_pixels = 0;
   for (const Hit& h : image) hit_pixels += h.prim != kNoHit ? 1 : 0;
   std::vector<Ray> rays;
@@ -43,7 +43,9 @@ std::vector<Ray> diffuse_rays(std::span<const Sphere> spheres, const Camera& cam
     for (int x = 0; x < camera.width; ++x) {
       const Hit& h = image[std::size_t(y) * std::size_t(camera.width) + std::size_t(x)];
       if (h.prim == kNoHit) continue;
-      const Sphere& s = spheres[h.prim];
+      if (h.leaf >= leaf_spheres.size())
+        throw std::invalid_argument("diffuse rays: a primary hit names no sphere of the tree");
+      const Sphere& s = leaf_spheres[h.leaf];
       const Ray primary = camera.primary_ray(x, y);
       const Vec3 p = primary.origin + h.t * primary.dir;
       const Vec3 n = outward_normal(s, p);

@@ -29,10 +29,11 @@ Vec3 outward_normal(const Sphere& s, Vec3 p);
 Vec3 cosine_direction(Vec3 n, float u1, float u2);
 
 /* The diffuse rays of one image: `image` holds the primary hits row by row from the top (trace.h's
-   Frame) of `camera`'s rays into `spheres` (indexed by Hit::prim). Ray origins are the hit point
+   Frame) of `camera`'s rays, each hit's sphere leaf_spheres[Hit::leaf] (the traversal's own
+   order; every sphere of the scene is there, so N is its size). Ray origins are the hit point
    moved e = 1e-3 min(r, 0.25 / cbrt(N)) along the normal (r the hit sphere's radius), with the
    interval [0, inf). spp >= 1. */
-std::vector<Ray> diffuse_rays(std::span<const Sphere> spheres, const Camera& camera,
+std::vector<Ray> diffuse_rays(std::span<const Sphere> leaf_spheres, const Camera& camera,
                               std::span<const Hit> image, int spp);
 
 }  // namespace bvhlab

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
+#include <span>
 #include <vector>
 
 #include "bvhlab/scene/scene.h"
@@ -63,7 +65,7 @@ struct Image {
 
 TEST(DiffuseRays, SppRaysFromEachHitPixelInRowMajorOrderJustOutsideItsSphere) {
   const Image im(1000);
-  const std::vector<Ray> rays = diffuse_rays(im.scene.spheres, im.camera, im.primary.hits, 3);
+  const std::vector<Ray> rays = diffuse_rays(im.trees.bvh_spheres, im.camera, im.primary.hits, 3);
   ASSERT_EQ(rays.size(), 3 * hit_pixels(im.primary.hits));
   std::size_t k = 0;
   for (std::size_t pixel = 0; pixel < im.primary.hits.size(); ++pixel) {
@@ -80,13 +82,13 @@ TEST(DiffuseRays, SppRaysFromEachHitPixelInRowMajorOrderJustOutsideItsSphere) {
       ASSERT_EQ(r.tmax, std::numeric_limits<float>::infinity());
     }
   }
-  EXPECT_THROW(diffuse_rays(im.scene.spheres, im.camera, im.primary.hits, 0),
+  EXPECT_THROW(diffuse_rays(im.trees.bvh_spheres, im.camera, im.primary.hits, 0),
                std::invalid_argument);
 }
 
 TEST(DiffuseRays, FastestTraversalsAreTheFloatBruteForceBitForBit) {
   const Image im(300);
-  const std::vector<Ray> all = diffuse_rays(im.scene.spheres, im.camera, im.primary.hits, 1);
+  const std::vector<Ray> all = diffuse_rays(im.trees.bvh_spheres, im.camera, im.primary.hits, 1);
   std::vector<Ray> rays;
   for (std::size_t i = 0; i < all.size(); i += 13) rays.push_back(all[i]);
   const std::vector<test::Reference> refs = test::references(im.scene.spheres, rays);
@@ -116,8 +118,9 @@ constexpr Expected kIndependent[] = {{10, 191988, 16366, 101812},
                                      {1000, 536948, 207470, 102641460},
                                      {10000, 689328, 361826, 1813352620}};
 
-std::vector<Hit> diffuse_hits(const Image& im, std::span<const Hit> primary) {
-  const std::vector<Ray> rays = diffuse_rays(im.scene.spheres, im.camera, primary, 4);
+std::vector<Hit> diffuse_hits(const Image& im, std::span<const Sphere> leaf_spheres,
+                              std::span<const Hit> primary) {
+  const std::vector<Ray> rays = diffuse_rays(leaf_spheres, im.camera, primary, 4);
   return test::trace_all(fastest_traversal(TreeKind::bvh), im.trees.view(TreeKind::bvh), rays);
 }
 
@@ -134,7 +137,8 @@ void expect_close(std::span<const Hit> hits, const Expected& e, uint64_t rays_di
 TEST(DiffuseRays, MatchAnIndependentImplementationButForAFewRays) {
   for (const Expected& e : kIndependent) {
     const Image im(e.n);
-    expect_close(diffuse_hits(im, im.primary.hits), e, 4);  // one ray differs, measured
+    expect_close(diffuse_hits(im, im.trees.bvh_spheres, im.primary.hits), e,
+                 4);  // one ray differs, measured
   }
 }
 
@@ -142,9 +146,10 @@ TEST(DiffuseRays, MatchAnIndependentImplementationButForAFewRays) {
 TEST(DiffuseRays, FromEmbreesPrimaryHitsTheyAreTheIndependentOnesExactlyAtSmallN) {
   for (const Expected& e : kIndependent) {
     const Image im(e.n);
-    const Frame embree = trace_frame(im.trees.view(TreeKind::embree), im.camera,
-                                     fastest_traversal(TreeKind::embree));
-    const std::vector<Hit> hits = diffuse_hits(im, embree.hits);
+    Frame embree = trace_frame(im.trees.view(TreeKind::embree), im.camera,
+                               fastest_traversal(TreeKind::embree));
+    for (Hit& h : embree.hits) h.leaf = h.prim;  // Embree's spheres are the scene's
+    const std::vector<Hit> hits = diffuse_hits(im, im.scene.spheres, embree.hits);
     if (e.n <= 100) {
       EXPECT_EQ(hit_pixels(hits), e.hits) << "N = " << e.n;
       EXPECT_EQ(checksum(hits), e.checksum) << "N = " << e.n;

@@ -1,0 +1,89 @@
+"""bvhlab-render --secondary: the diffuse rays after the image, the same answer from every tree
+and traversal, its report fields, and what it refuses."""
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from bvhlab_render_test import USAGE, embree_built, render
+
+# N = 100, four diffuse rays a hit pixel of the 512x512 image: rays, those that hit, and the sum
+# of (hit sphere + 1), from the library's own sphere test (every traversal is bit-exact with it).
+RAYS, HITS, CHECKSUM = 325444, 69559, 3183573
+TREES = [["--builder", "homework", "--traversal", "recursive"],
+         ["--builder", "presort", "--traversal", "stack", "--slab", "smits"],
+         ["--builder", "sah_binned", "--traversal", "binary"],
+         ["--builder", "sah_sweep", "--traversal", "packet16"],
+         ["--builder", "lbvh", "--traversal", "wide8"],
+         ["--builder", "homework_bvh", "--traversal", "packet16",
+          "--secondary-traversal", "binary"]]
+
+
+def secondary(*args: str) -> dict:
+    result = render("--spheres", "100", "--threads", "2", *args)
+    assert result.returncode == 0, result.stderr
+    return json.loads(result.stdout)
+
+
+@pytest.mark.parametrize("tree", TREES)
+def test_every_tree_and_traversal_gives_the_same_diffuse_hits(tree: list[str]) -> None:
+    report = secondary(*tree, "--secondary", "diffuse", "--spp", "4")
+    assert (report["secondary_rays"], report["secondary_hits"],
+            report["secondary_checksum"]) == (RAYS, HITS, CHECKSUM)
+    assert report["secondary"] == "diffuse" and report["spp"] == 4
+    assert report["secondary_seconds"] > 0 and report["secondary_box_tests_per_ray"] > 0
+    assert report["checksum"] == 3728103  # the image is the image without them
+
+
+@pytest.mark.parametrize("tree", TREES)
+def test_occlusion_flags_exactly_the_rays_that_hit(tree: list[str]) -> None:
+    report = secondary(*tree, "--secondary", "occlusion", "--spp", "4")
+    assert (report["secondary_rays"], report["secondary_hits"]) == (RAYS, HITS)
+    assert report["secondary_checksum"] is None
+
+
+def test_spp_scales_the_rays_and_one_is_the_first_of_each_pixel() -> None:
+    one = secondary("--secondary", "diffuse", "--spp", "1")
+    assert one["secondary_rays"] == RAYS // 4 == one["hit_pixels"]
+
+
+def test_without_secondary_its_fields_are_null() -> None:
+    report = secondary()
+    for key in ("secondary", "spp", "secondary_traversal", "secondary_rays", "secondary_seconds",
+                "secondary_hits", "secondary_checksum", "secondary_box_tests_per_ray"):
+        assert report[key] is None, key
+
+
+def test_embree_traces_the_same_rays_but_for_a_few_grazing_ones() -> None:
+    if not embree_built():
+        pytest.skip("built without Embree")
+    for kind, traversal in (("diffuse", "rtcIntersect1"), ("occlusion", "rtcIntersect1"),
+                            ("diffuse", "rtcIntersect16")):
+        report = secondary("--embree", "--secondary", kind, "--spp", "4",
+                           "--secondary-traversal", traversal)
+        assert report["secondary_rays"] == RAYS
+        assert abs(report["secondary_hits"] - HITS) <= 4, report  # one ray in 10^5 may graze
+
+
+def test_list_names_the_secondary_traversals() -> None:
+    listed = json.loads(render("--list").stdout)
+    assert {"recursive", "binary", "packet16_scalar", "wide8_scalar"} <= set(
+        listed["secondary_traversals"])
+
+
+@pytest.mark.parametrize("args, words", [
+    (["--secondary", "mirror"], "unknown --secondary 'mirror'"),
+    (["--spp", "4"], "--spp does not apply"),
+    (["--secondary-traversal", "stack"], "--secondary-traversal does not apply"),
+    (["--secondary", "diffuse", "--spp", "0"], "--spp must be from 1 to 1024"),
+    (["--secondary", "diffuse", "--secondary-traversal", "binary"],
+     "'binary' is not a traversal of the homework tree"),
+    (["--builder", "sah_binned", "--secondary", "diffuse", "--secondary-traversal", "wide8"],
+     "'wide8' is not a traversal of the bvh tree"),
+    (["--secondary", "diffuse", "--secondary-traversal", "nope"], "'nope' is not a traversal"),
+])
+def test_bad_secondary_requests_are_one_line_and_exit_2(args: list[str], words: str) -> None:
+    result = render("--spheres", "10", *args)
+    assert result.returncode == USAGE and result.stdout == ""
+    assert result.stderr.count("\n") == 1 and words in result.stderr, result.stderr

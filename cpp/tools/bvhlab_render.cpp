@@ -40,7 +40,8 @@ void print(const std::string& what, const std::string& text) {
 
 /* Writes every output's temporary; OutputFiles removes them all if one fails. */
 void write_outputs(OutputFiles& files, const cli::RenderRequest& r, const cli::Accel& accel,
-                   const Frame& frame, const FrameCost& cost) {
+                   const Frame& frame, const FrameCost& cost,
+                   const cli::SecondaryResult& secondary) {
   const std::span<const Sphere> leaf_spheres = accel.leaf_spheres();
   for (std::size_t i = 0; i < files.outputs().size(); ++i) {
     const OutputRequest& o = files.outputs()[i];
@@ -51,6 +52,10 @@ void write_outputs(OutputFiles& files, const cli::RenderRequest& r, const cli::A
                         r.levels);
       if (o.label == "--heatmap")
         write_heatmap(sink, o.path, cost.box_tests, r.camera.width, r.camera.height);
+      if (o.label == "--ao")
+        write_occlusion(sink, o.path, secondary.unoccluded, r.camera.width, r.camera.height);
+      if (o.label == "--secondary-heatmap")
+        write_heatmap(sink, o.path, secondary.box_tests, r.camera.width, r.camera.height);
     });
   }
 }
@@ -100,7 +105,7 @@ int run(int argc, char** argv) {
   const cli::SecondaryResult secondary =
       r.secondary.any() ? cli::trace_secondary(r, *accel, frame) : cli::SecondaryResult{};
   try {
-    write_outputs(files, r, *accel, frame, cost);
+    write_outputs(files, r, *accel, frame, cost, secondary);
   } catch (const OutputError& e) {
     throw cli::Failure(cli::ExitCode::io, e.what());
   }

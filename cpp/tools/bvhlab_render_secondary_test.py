@@ -3,10 +3,11 @@ and traversal, its report fields, and what it refuses."""
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import pytest
 
-from bvhlab_render_test import USAGE, embree_built, render
+from bvhlab_render_test import PNG, USAGE, embree_built, render
 
 # N = 100, four diffuse rays a hit pixel of the 512x512 image: rays, those that hit, and the sum
 # of (hit sphere + 1), from the library's own sphere test (every traversal is bit-exact with it).
@@ -72,7 +73,20 @@ def test_list_names_the_secondary_traversals() -> None:
         listed["secondary_traversals"])
 
 
+def test_ambient_occlusion_and_the_heatmap_of_the_diffuse_rays_are_images(tmp_path: Path) -> None:
+    report = secondary("--builder", "sah_binned", "--secondary", "occlusion", "--spp", "16",
+                       "--ao", str(tmp_path / "ao.png"), "--secondary-heatmap",
+                       str(tmp_path / "box.png"))
+    assert report["secondary_rays"] == 16 * report["hit_pixels"]
+    for name in ("ao.png", "box.png"):
+        assert (tmp_path / name).read_bytes().startswith(PNG)
+
+
 @pytest.mark.parametrize("args, words", [
+    (["--secondary", "diffuse", "--ao", "ao.png"], "--ao draws occlusion rays"),
+    (["--ao", "ao.png"], "--ao does not apply"),
+    (["--secondary", "diffuse", "--no-counts", "--secondary-heatmap", "s.png"],
+     "--secondary-heatmap needs a counting trace"),
     (["--secondary", "mirror"], "unknown --secondary 'mirror'"),
     (["--spp", "4"], "--spp does not apply"),
     (["--secondary-traversal", "stack"], "--secondary-traversal does not apply"),
@@ -83,7 +97,17 @@ def test_list_names_the_secondary_traversals() -> None:
      "'wide8' is not a traversal of the bvh tree"),
     (["--secondary", "diffuse", "--secondary-traversal", "nope"], "'nope' is not a traversal"),
 ])
-def test_bad_secondary_requests_are_one_line_and_exit_2(args: list[str], words: str) -> None:
-    result = render("--spheres", "10", *args)
+def test_bad_secondary_requests_are_one_line_and_exit_2(tmp_path: Path, args: list[str],
+                                                        words: str) -> None:
+    result = render("--spheres", "10", *args, cwd=tmp_path)
     assert result.returncode == USAGE and result.stdout == ""
     assert result.stderr.count("\n") == 1 and words in result.stderr, result.stderr
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_embree_has_no_count_for_the_heatmap() -> None:
+    if not embree_built():
+        pytest.skip("built without Embree")
+    result = render("--spheres", "10", "--embree", "--secondary", "diffuse",
+                    "--secondary-heatmap", "s.png")
+    assert result.returncode == USAGE and "needs a counting trace" in result.stderr

@@ -237,7 +237,6 @@ RenderRequest render_request(const Options& opt) {
     require_known("traversal", r.traversal, traversal_names());
   }
   r.slab = opt.text("slab");
-  r.secondary = secondary_request(opt, r.traversal, r.slab);
   r.bvh_config.max_leaf_size = uint32_t(opt.integer("leaf-size", 1, BvhConfig::kMaxLeafSize));
   r.bvh_config.bins = uint32_t(opt.integer("bins", BvhConfig::kMinBins, BvhConfig::kMaxBins));
   r.scene = find_scene_family(opt.text("scene"));
@@ -256,6 +255,7 @@ RenderRequest render_request(const Options& opt) {
   r.heatmap = opt.text("heatmap");
   r.hierarchy = opt.text("hierarchy");
   r.levels = depth_list(opt.text("levels"));
+  r.secondary = secondary_request(opt, r.traversal, r.slab, r.counts);
   if (!r.counts && !r.heatmap.empty())
     throw UsageError("--heatmap needs a counting trace, which --no-counts and --embree lack");
   if (r.builder == nullptr && !r.hierarchy.empty())
@@ -278,8 +278,10 @@ RenderRequest render_request(const Options& opt) {
 
 std::vector<OutputRequest> render_outputs(const RenderRequest& r) {
   std::vector<OutputRequest> outputs;
-  for (const auto& [label, path] : {std::pair{"--out", &r.out}, std::pair{"--heatmap", &r.heatmap},
-                                    std::pair{"--hierarchy", &r.hierarchy}})
+  for (const auto& [label, path] :
+       {std::pair{"--out", &r.out}, std::pair{"--heatmap", &r.heatmap},
+        std::pair{"--hierarchy", &r.hierarchy}, std::pair{"--ao", &r.secondary.ao},
+        std::pair{"--secondary-heatmap", &r.secondary.heatmap}})
     if (!path->empty()) outputs.push_back({label, *path});
   return outputs;
 }

@@ -52,7 +52,7 @@ std::unique_ptr<Options> render_options();
 RenderRequest render_request(const Options& options);
 
 /* The files the request writes, each with the option that names it: --out, --heatmap,
-   --hierarchy, in that order, those given. */
+   --hierarchy, --ao, --secondary-heatmap, in that order, those given. */
 std::vector<OutputRequest> render_outputs(const RenderRequest& r);
 
 /* The scenes, builders, traversals and box tests there are, as one JSON object. */

@@ -24,6 +24,11 @@ void add_secondary_options(Options& o) {
   o.value("spp", "4", "N", "diffuse rays a hit pixel, 1 to " + std::to_string(kMaxSpp));
   o.value("secondary-traversal", "", "NAME",
           "the traversal of the diffuse rays, of the image's tree (default: the image's)");
+  o.value("ao", "", "PATH",
+          "ambient occlusion to write: each pixel's share of unoccluded rays (needs "
+          "--secondary occlusion)");
+  o.value("secondary-heatmap", "", "PATH",
+          "heatmap of box tests per diffuse ray, each pixel's mean, to write (needs a count)");
 }
 
 std::vector<std::string_view> secondary_traversal_names() {
@@ -31,10 +36,10 @@ std::vector<std::string_view> secondary_traversal_names() {
 }
 
 SecondaryRequest secondary_request(const Options& opt, const std::string& image_traversal,
-                                   const std::string& slab) {
+                                   const std::string& slab, bool counts) {
   SecondaryRequest s;
   if (!opt.given("secondary")) {
-    for (const std::string option : {"spp", "secondary-traversal"})
+    for (const std::string option : {"spp", "secondary-traversal", "ao", "secondary-heatmap"})
       if (opt.given(option))
         throw UsageError("--" + option +
                          " does not apply: it sets the diffuse rays of "
@@ -63,6 +68,14 @@ SecondaryRequest secondary_request(const Options& opt, const std::string& image_
   if (!t->supports(s.query))
     throw UsageError("--secondary-traversal " + s.traversal + " cannot answer " + s.kind + " rays");
   s.traversal = std::string(t->name);
+  s.ao = opt.text("ao");
+  if (!s.ao.empty() && s.query != Query::any)
+    throw UsageError("--ao draws occlusion rays: it needs --secondary occlusion");
+  s.heatmap = opt.text("secondary-heatmap");
+  if (!s.heatmap.empty() && !(counts && t->counts()))
+    throw UsageError(
+        "--secondary-heatmap needs a counting trace, which --no-counts and "
+        "--embree lack");
   return s;
 }
 

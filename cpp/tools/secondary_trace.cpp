@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <span>
 #include <string>
 
 #include "bvhlab/trace/diffuse.h"
@@ -25,12 +26,24 @@ std::ptrdiff_t first_difference(std::span<const Hit> a, std::span<const Hit> b, 
   return -1;
 }
 
+/* What each pixel's spp consecutive rays (the hit pixels' in row-major order, as diffuse_rays
+   makes them) come to: `per_pixel(pixel, first ray)` for each pixel that has rays. */
+template <class Fn>
+void for_each_hit_pixel(std::span<const Hit> image, int spp, Fn&& per_pixel) {
+  std::size_t ray = 0;
+  for (std::size_t pixel = 0; pixel < image.size(); ++pixel) {
+    if (image[pixel].prim == kNoHit) continue;
+    per_pixel(pixel, ray);
+    ray += std::size_t(spp);
+  }
+}
+
 }  // namespace
 
 SecondaryResult trace_secondary(const RenderRequest& r, const Accel& accel, const Frame& frame) {
   const Traversal& traversal = *find_traversal(r.secondary.traversal, r.slab);
-  const std::vector<Ray> rays =
-      diffuse_rays(accel.leaf_spheres(), r.camera, frame.hits, r.secondary.spp);
+  const int spp = r.secondary.spp;
+  const std::vector<Ray> rays = diffuse_rays(accel.leaf_spheres(), r.camera, frame.hits, spp);
   std::vector<Hit> hits(rays.size());
   const auto start = Clock::now();
   accel.trace_rays(traversal, rays, r.secondary.query, hits, r.threads);
@@ -52,6 +65,23 @@ SecondaryResult trace_secondary(const RenderRequest& r, const Accel& accel, cons
                         std::to_string(i) + " of " + std::to_string(rays.size()));
     s.counted = true;
     for (const TraversalStats& w : stats) s.work += w;
+    if (!r.secondary.heatmap.empty()) {
+      s.box_tests.assign(frame.hits.size(), 0);
+      for_each_hit_pixel(frame.hits, spp, [&](std::size_t pixel, std::size_t first) {
+        uint64_t sum = 0;
+        for (std::size_t k = first; k < first + std::size_t(spp); ++k) sum += stats[k].box_tests;
+        s.box_tests[pixel] = uint32_t((sum + uint64_t(spp) / 2) / uint64_t(spp));
+      });
+    }
+  }
+  if (!r.secondary.ao.empty()) {
+    s.unoccluded.assign(frame.hits.size(), std::nanf(""));
+    for_each_hit_pixel(frame.hits, spp, [&](std::size_t pixel, std::size_t first) {
+      int open = 0;
+      for (std::size_t k = first; k < first + std::size_t(spp); ++k)
+        open += hits[k].prim == kNoHit ? 1 : 0;
+      s.unoccluded[pixel] = float(open) / float(spp);
+    });
   }
   return s;
 }

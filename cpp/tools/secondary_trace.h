@@ -19,6 +19,10 @@ struct SecondaryResult {
   uint64_t checksum = 0; /* sum over the rays of the hit sphere's index + 1 (diffuse) */
   bool counted = false;
   TraversalStats work; /* summed over the rays, where counted */
+  /* Per pixel, row by row from the top: the share of its rays not occluded (occlusion; NaN
+     where the primary ray missed), and the mean box tests of its rays (where counted). */
+  std::vector<float> unoccluded;
+  std::vector<uint32_t> box_tests;
 };
 
 /* Traces r.secondary's rays from `frame` (the image, Hit.leaf indexing accel.leaf_spheres()).

@@ -108,6 +108,9 @@ void encode(FileSink& sink, const std::filesystem::path& format_of, const OIIO::
   if (!closed) throw std::runtime_error(one_line(out->geterror()));
 }
 
+/* What a pixel shows where its primary ray hits nothing. */
+constexpr Vec3 kBackground{0.08f, 0.08f, 0.1f};
+
 /* The shaded render as an RGB float image. */
 OIIO::ImageBuf shade(const Frame& frame, std::span<const Sphere> leaf_spheres,
                      const Camera& camera) {
@@ -115,7 +118,7 @@ OIIO::ImageBuf shade(const Frame& frame, std::span<const Sphere> leaf_spheres,
   for (int y = 0; y < frame.height; ++y) {
     for (int x = 0; x < frame.width; ++x) {
       const Hit& hit = frame.hits[std::size_t(y) * frame.width + x];
-      Vec3 rgb{0.08f, 0.08f, 0.1f};
+      Vec3 rgb = kBackground;
       if (hit.prim != kNoHit) {
         const Ray ray = camera.primary_ray(x, y);
         const Sphere& s = leaf_spheres[hit.leaf];
@@ -233,6 +236,19 @@ void write_heatmap(FileSink& sink, const std::filesystem::path& format_of,
       values.setpixel(x, y, &v);
     }
   encode(sink, format_of, OIIO::ImageBufAlgo::color_map(values, 0, "inferno"));
+}
+
+void write_occlusion(FileSink& sink, const std::filesystem::path& format_of,
+                     std::span<const float> unoccluded, int width, int height) {
+  OIIO::ImageBuf image(OIIO::ImageSpec(width, height, 3, OIIO::TypeDesc::FLOAT));
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const float v = unoccluded[std::size_t(y) * width + x];
+      const Vec3 rgb = std::isnan(v) ? kBackground : Vec3{v, v, v};
+      const float pixel[3] = {rgb.x, rgb.y, rgb.z};
+      image.setpixel(x, y, pixel);
+    }
+  encode(sink, format_of, image);
 }
 
 }  // namespace bvhlab

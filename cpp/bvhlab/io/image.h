@@ -34,6 +34,12 @@ void write_render(FileSink& sink, const std::filesystem::path& format_of, const 
 void write_heatmap(FileSink& sink, const std::filesystem::path& format_of,
                    std::span<const uint32_t> counts, int width, int height, uint32_t scale_max = 0);
 
+/* Ambient occlusion: each pixel's share of unoccluded rays, from black (every ray occluded) to
+   white (none), in a linear grey; NaN, a pixel whose primary ray missed, the render's background
+   colour. */
+void write_occlusion(FileSink& sink, const std::filesystem::path& format_of,
+                     std::span<const float> unoccluded, int width, int height);
+
 /* The homework's "images of the hierarchy": the render, dimmed, with the wireframe boxes of the
    tree's nodes at the given depths (0 is the root) drawn over it, one colour per depth in
    the order given (yellow, cyan, pink, green). */

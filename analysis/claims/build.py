@@ -7,7 +7,6 @@ import math
 import pandas as pd
 
 from analysis import stats
-from analysis.stats import family
 from analysis.load.homework import IMAGE
 from analysis.claims import margins
 from analysis.claims.claim import (HYPOTHESES, NAN, Claim, Frames, Result, both, by_n, compare,
@@ -154,11 +153,11 @@ def claim_h(frames: Frames) -> Claim:
         return untested("h", exps, "Not tested: no N has cold builds and traces of both trees.")
     level = stats.bonferroni(k)
     trace = per_n_ratios(lt, ht, margins.H_TRACE, level)
-    sums = [family.paired_combined([x.loc[x["n"] == n, "seconds"] for x in (lb, lt, hb, ht)],
-                                   lambda b, t, hb_, ht_: (b + t) / (hb_ + ht_))
-            for n in total_ns]
-    totals = [(n, r, stats.verdict(r.lo, r.hi, margins.H_TOTAL))
-              for n, r in zip(total_ns, family.estimates(sums, level))]
+    totals = []
+    for n in total_ns:
+        r = stats.ratio_of_sums_ci(*[x.loc[x["n"] == n, "seconds"] for x in (lb, lt, hb, ht)],
+                                   level=level)
+        totals.append((n, r, stats.verdict(r.lo, r.hi, margins.H_TOTAL)))
     v_trace = stats.combine(v for _, _, v in trace)
     v_total = stats.combine(v for _, _, v in totals)
     verdict = both(v_trace, v_total)

@@ -10,7 +10,6 @@ from dataclasses import dataclass
 import pandas as pd
 
 from analysis import stats
-from analysis.stats import family
 from analysis.util import fmt
 
 Frames = dict[str, pd.DataFrame]
@@ -86,27 +85,18 @@ def common_ns(variant: pd.DataFrame, baseline: pd.DataFrame) -> list[int]:
     return sorted(int(n) for n in set(variant["n"]) & set(baseline["n"]))
 
 
-def per_n_pairs(variant: pd.DataFrame, baseline: pd.DataFrame) -> list[tuple[int, family.Paired]]:
-    """For each N both have: the time ratio variant / baseline, paired over processes."""
-    return [(n, family.paired_ratio(variant.loc[variant["n"] == n, "seconds"],
-                                    baseline.loc[baseline["n"] == n, "seconds"]))
-            for n in common_ns(variant, baseline)]
-
-
-def judge(pairs: list[tuple[int, family.Paired]], claimed: stats.Claimed,
-          level: float) -> list[Result]:
-    """Each comparison's interval at `level`, the whole list one family
-    (analysis.stats.family), and its verdict."""
-    estimates = family.estimates([p for _, p in pairs], level)
-    return [(n, r, stats.verdict(r.lo, r.hi, claimed)) for (n, _), r in zip(pairs, estimates)]
-
-
 def per_n_ratios(variant: pd.DataFrame, baseline: pd.DataFrame, claimed: stats.Claimed,
                  level: float | None = None) -> list[Result]:
     """For each N both have: the time ratio variant / baseline and its verdict, at `level`
-    (default: Bonferroni over the N compared), the N one family."""
-    pairs = per_n_pairs(variant, baseline)
-    return judge(pairs, claimed, stats.bonferroni(max(1, len(pairs))) if level is None else level)
+    (default: Bonferroni over the N compared)."""
+    ns = common_ns(variant, baseline)
+    level = stats.bonferroni(max(1, len(ns))) if level is None else level
+    out = []
+    for n in ns:
+        r = stats.ratio_ci(variant.loc[variant["n"] == n, "seconds"],
+                           baseline.loc[baseline["n"] == n, "seconds"], level)
+        out.append((n, r, stats.verdict(r.lo, r.hi, claimed)))
+    return out
 
 
 def both(first: str, second: str) -> str:

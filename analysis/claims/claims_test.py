@@ -113,18 +113,3 @@ def test_every_claim_from_the_fixtures_has_a_verdict_a_margin_and_a_sentence():
     for c in out:
         assert c.verdict in (*stats.OUTCOMES, stats.UNTESTED)
         assert c.sentence and (c.margin or c.verdict == stats.UNTESTED)
-
-
-def test_a_claim_over_n_decides_with_the_pooled_variance_what_each_n_alone_cannot():
-    # Two processes a benchmark: each N alone has df 1 (t = 51 at 99.375%), the four pooled 4.
-    df = _trace("traversal", {"stack": 0.9, "recursive": 1.0}, processes=2, drift=0.004)
-    df = pd.concat([df, _trace("traversal", {"stack": 0.9, "recursive": 1.0}, processes=2,
-                               drift=0.004, file="u.json").assign(n=lambda d: d["n"] * 100)])
-    f = claim_f({"traversal": df})
-    assert f.verdict == stats.SUPPORTED and f.hi < 1 / 1.02
-    base = df[df["traversal"] == "recursive"]
-    stack = df[df["traversal"] == "stack"]
-    n = int(df["n"].max())
-    own = stats.ratio_ci(stack.loc[stack["n"] == n, "seconds"],
-                         base.loc[base["n"] == n, "seconds"], f.level)
-    assert own.hi > 1 / 1.02 and own.hi / own.lo > (f.hi / f.lo) ** 4

@@ -7,9 +7,8 @@ from analysis import stats
 from analysis.load.homework import at_homework_image
 from analysis.claims import margins
 from analysis.claims.claim import (HYPOTHESES, Claim, Frames, Result, by_n, common_ns, compare,
-                                   family_text, judge, missing, per_n_pairs, range_text,
-                                   split_text, untested)
-from analysis.stats import family
+                                   family_text, missing, per_n_ratios, range_text, split_text,
+                                   untested)
 from analysis.tables.slab_micro import per_test
 from analysis.util import fmt
 
@@ -32,10 +31,12 @@ def box_test_shares(frames: Frames) -> tuple[list[Result], float]:
     ratio T_twice / T_once over processes, with its verdict; at the Bonferroni level over N."""
     twice = by_n(frames, "slab_test", TWICE, **ONCE)
     once = by_n(frames, "slab_test", "BM_Trace", **ONCE)
-    pairs = per_n_pairs(twice, once) if not twice.empty else []
-    level = stats.bonferroni(max(1, len(pairs)))
+    ns = common_ns(twice, once) if not twice.empty else []
+    level = stats.bonferroni(max(1, len(ns)))
     out = []
-    for (n, _), r in zip(pairs, family.estimates([p for _, p in pairs], level)):
+    for n in ns:
+        r = stats.ratio_ci(twice.loc[twice["n"] == n, "seconds"],
+                           once.loc[once["n"] == n, "seconds"], level)
         share = stats.Estimate(r.value - 1, r.lo - 1, r.hi - 1)
         out.append((n, share, stats.verdict(share.lo, share.hi, margins.D)))
     return out, level
@@ -132,9 +133,7 @@ def claim_f(frames: Frames) -> Claim:
         return untested("f", exps, "Not tested: no N has a non-recursive and the recursive "
                                    "traversal.")
     level = stats.bonferroni(k)
-    pairs = {t: per_n_pairs(rows[t], base) for t in others}
-    judged = iter(judge([p for t in others for p in pairs[t]], margins.F, level))
-    results = {t: [next(judged) for _ in pairs[t]] for t in others}
+    results = {t: per_n_ratios(rows[t], base, margins.F, level) for t in others}
     results = {t: r for t, r in results.items() if r}
     per = {t: stats.combine(v for _, _, v in r) for t, r in results.items()}
     faster = [t for t, v in per.items() if v == stats.SUPPORTED]

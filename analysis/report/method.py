@@ -63,17 +63,6 @@ def method(inp: Inputs) -> Part:
         "log medians; sums, ratios of sums and means over N are taken per process when all "
         "their benchmarks share processes, else with a percentile bootstrap over processes "
         f"(scipy, {RESAMPLES} resamples, seed {SEED}). A table's p is that of the same t-test.",
-        "- **Families pool their variance** (`analysis/stats/family.py`): the paired "
-        "comparisons of one family (the same ratio at each N, say) are taken as sharing one "
-        "variance between processes, and their intervals use the one-way ANOVA's pooled "
-        "variance with df = Σ(processes − 1) rather than each its own df (one or two, with so "
-        "few processes), provided neither check contradicts it at 5%: Bartlett's test of equal "
-        "variances, and the F test of a process effect shared by the comparisons (a baseline "
-        "common to them, or a layout that favours one variant at every N, makes them move "
-        "together, and pooling would overstate what is known). A family that fails either "
-        "check, and a comparison that cannot be paired or whose processes agree exactly, keeps "
-        "its own interval. Both checks have little power with two or three processes: the "
-        "pooling is an assumption the data do not contradict, not one they prove.",
         "- **Verdicts**: each claim states its practical margin (e.g. *faster* = at least "
         f"{_pct(FASTER - 1)} less time, a ratio below {1 / FASTER:.3f}; *much faster* = at least "
         f"{MUCH_FASTER:g}×). *Supported*: the whole interval beyond the margin on the claimed "

@@ -20,8 +20,7 @@ import pandas as pd
 
 from analysis.stats.hypothesis_tests import ALPHA, holm
 from analysis.stats.intervals import LEVEL, Estimate, bonferroni, median
-from analysis.stats import family
-from analysis.stats.process_level import Result
+from analysis.stats.process_level import Result, combined
 from analysis.stats.verdicts import FASTER, band
 
 DEFAULT = 8  # the homework's breakpoint
@@ -61,23 +60,11 @@ def samples_of(df: pd.DataFrame) -> tuple[Samples, list[int], list[int]]:
     return samples, ns, cutoffs
 
 
-def _paired_mean_ratio(samples: Samples, ns: list[int], variant: int,
-                       baseline: int) -> family.Paired:
-    return family.paired_combined([s for n in ns for s in (samples[variant, n],
-                                                           samples[baseline, n])], _mean_ratio)
-
-
 def mean_ratio(samples: Samples, ns: list[int], variant: int, baseline: int,
                level: float = LEVEL) -> Result:
     """The mean over N of build(variant) / build(baseline), with its process-level interval."""
-    return _paired_mean_ratio(samples, ns, variant, baseline).own(level)
-
-
-def mean_ratios(samples: Samples, ns: list[int], pairs: list[tuple[int, int]],
-                level: float) -> list[Result]:
-    """mean_ratio for each (variant, baseline) of `pairs`, the pairs one family
-    (analysis.stats.family)."""
-    return family.results([_paired_mean_ratio(samples, ns, v, b) for v, b in pairs], level)
+    return combined([s for n in ns for s in (samples[variant, n], samples[baseline, n])],
+                    _mean_ratio, level)
 
 
 def scores(samples: Samples, ns: list[int], cutoffs: list[int]) -> pd.Series:
@@ -98,7 +85,7 @@ def choose_cutoff(df: pd.DataFrame) -> dict:
     best = lowest(score)
     others = [c for c in cutoffs if c != best]
     level = bonferroni(len(others)) if others else LEVEL
-    results = mean_ratios(samples, ns, [(c, best) for c in others], level)
+    results = [mean_ratio(samples, ns, c, best, level) for c in others]
     adjusted = holm([r.p for r in results])
     evidence, indistinguishable = [], [best]
     for c, r, ph in zip(others, results, adjusted):
@@ -133,8 +120,8 @@ def equivalent_to_best(samples: Samples, ns: list[int], cutoffs: list[int]) -> d
     others = [c for c in cutoffs if c != best]
     level = bonferroni(len(others)) if others else LEVEL
     evidence, same = [], [best]
-    for c, r in zip(others, mean_ratios(samples, ns, [(c, best) for c in others], level)):
-        e = r.estimate
+    for c in others:
+        e = mean_ratio(samples, ns, c, best, level).estimate
         if inside_band(e):
             same.append(c)
         evidence.append({"cutoff": c, "ratio": e.value, "ratio_ci": [number(e.lo), number(e.hi)],
@@ -180,5 +167,4 @@ def versus(df: pd.DataFrame, base: int = DEFAULT) -> tuple[list[tuple[int, Estim
         raise ValueError(f"cutoff {base} was not measured")
     others = [c for c in cutoffs if c != base]
     level = bonferroni(len(others)) if others else LEVEL
-    results = mean_ratios(samples, ns, [(base, c) for c in others], level)
-    return [(c, r.estimate) for c, r in zip(others, results)], level, ns
+    return ([(c, mean_ratio(samples, ns, base, c, level).estimate) for c in others], level, ns)

@@ -68,7 +68,7 @@ def process_medians(x: object) -> pd.Series:
     return x.astype(float).groupby(level=PROCESS, sort=True).median()
 
 
-def is_constant(a: np.ndarray) -> bool:
+def _constant(a: np.ndarray) -> bool:
     return bool(np.ptp(a) <= 1e-12 * max(1.0, float(np.max(np.abs(a)))))
 
 
@@ -78,7 +78,7 @@ def t_on_logs(logs: np.ndarray, level: float) -> tuple[float, float, float, floa
     mean = float(np.mean(logs))
     if logs.size < 2:
         return mean, NAN, NAN, NAN
-    if is_constant(logs):
+    if _constant(logs):
         return mean, mean, mean, 1.0 if mean == 0.0 else 0.0
     d = DescrStatsW(logs)
     lo, hi = d.tconfint_mean(alpha=1.0 - level)
@@ -90,7 +90,7 @@ def welch_on_logs(x: np.ndarray, y: np.ndarray, level: float) -> tuple[float, fl
     diff = float(np.mean(x) - np.mean(y))
     if x.size < 2 or y.size < 2:
         return diff, NAN, NAN, NAN
-    if is_constant(x) and is_constant(y):
+    if _constant(x) and _constant(y):
         return diff, diff, diff, 1.0 if diff == 0.0 else 0.0
     cm = CompareMeans(DescrStatsW(x), DescrStatsW(y))
     lo, hi = cm.tconfint_diff(alpha=1.0 - level, usevar="unequal")
@@ -108,24 +108,16 @@ def one(x: pd.Series, level: float = LEVEL) -> Result:
     return _exp(*t_on_logs(logs, level), "t over processes" if logs.size > 1 else "one process")
 
 
-def paired_logs(variant: pd.Series, baseline: pd.Series) -> pd.Series | None:
-    """log(median_v) - log(median_b) for each process both samples have, when they share two
-    or more (None otherwise)."""
-    mv, mb = process_medians(variant), process_medians(baseline)
-    common = mv.index.intersection(mb.index)
-    if len(common) < 2:
-        return None
-    return np.log(mv[common]) - np.log(mb[common])
-
-
 def ratio(variant: pd.Series, baseline: pd.Series, level: float = LEVEL) -> Result:
     """variant / baseline. With two or more processes in common: paired, the t interval of
     log(median_v) - log(median_b) over those processes (processes in one sample only are left
     out). Otherwise: Welch's t on the two sets of log per-process medians (NaN interval when
     either has one process)."""
-    if (d := paired_logs(variant, baseline)) is not None:
-        return _exp(*t_on_logs(d.to_numpy(), level), "paired t over processes")
     mv, mb = process_medians(variant), process_medians(baseline)
+    common = mv.index.intersection(mb.index)
+    if len(common) >= 2:
+        d = np.log(mv[common].to_numpy()) - np.log(mb[common].to_numpy())
+        return _exp(*t_on_logs(d, level), "paired t over processes")
     return _exp(*welch_on_logs(np.log(mv.to_numpy()), np.log(mb.to_numpy()), level),
                 "Welch t over processes")
 
@@ -135,20 +127,6 @@ Statistic = Callable[..., np.ndarray]
 
 def _geomean(a: np.ndarray, axis: int) -> np.ndarray:
     return np.exp(np.mean(np.log(a), axis=axis))
-
-
-def combined_logs(medians: Sequence[pd.Series], statistic: Statistic) -> pd.Series | None:
-    """log statistic(*medians) for each process every sample has, when they share two or more
-    (or all are the same single process); None otherwise."""
-    common = medians[0].index
-    for m in medians[1:]:
-        common = common.intersection(m.index)
-    if not (len(common) >= 2 or all(m.index.equals(common) for m in medians)):
-        return None
-    per_process = np.asarray(statistic(*[m[common].to_numpy() for m in medians]), dtype=float)
-    if (per_process <= 0).any():
-        raise ValueError("process-level intervals are on logs: the statistic must be > 0")
-    return pd.Series(np.log(per_process), index=common)
 
 
 def combined(samples: Sequence[pd.Series], statistic: Statistic, level: float = LEVEL) -> Result:
@@ -162,8 +140,14 @@ def combined(samples: Sequence[pd.Series], statistic: Statistic, level: float = 
     resamples each sample's processes on its own ({RESAMPLES} resamples, seed {SEED}); NaN
     interval when a sample has a single process. A bootstrap over few processes is coarse."""
     medians = [process_medians(s) for s in samples]
-    if (logs := combined_logs(medians, statistic)) is not None:
-        logs = logs.to_numpy()
+    common = medians[0].index
+    for m in medians[1:]:
+        common = common.intersection(m.index)
+    if len(common) >= 2 or all(m.index.equals(common) for m in medians):
+        per_process = np.asarray(statistic(*[m[common].to_numpy() for m in medians]), dtype=float)
+        if (per_process <= 0).any():
+            raise ValueError("process-level intervals are on logs: the statistic must be > 0")
+        logs = np.log(per_process)
         method = "paired t over processes" if logs.size > 1 else "one process"
         return _exp(*t_on_logs(logs, level), method)
     arrays = [m.to_numpy() for m in medians]
@@ -171,7 +155,7 @@ def combined(samples: Sequence[pd.Series], statistic: Statistic, level: float = 
     method = "percentile bootstrap over processes"
     if any(a.size < 2 for a in arrays):
         return Result(Estimate(value, NAN, NAN), NAN, method)
-    if all(is_constant(a) for a in arrays):
+    if all(_constant(a) for a in arrays):
         return Result(Estimate(value, value, value), NAN, method)
     result = sps.bootstrap(arrays, lambda *xs, axis: statistic(*[_geomean(x, axis) for x in xs]),
                            n_resamples=RESAMPLES, vectorized=True, axis=-1,

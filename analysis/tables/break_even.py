@@ -15,7 +15,6 @@ import math
 import pandas as pd
 
 from analysis import stats
-from analysis.stats import family
 from analysis.load.registries import ordered
 from analysis.util import fmt
 
@@ -54,7 +53,7 @@ def table(df: pd.DataFrame, scene_families: tuple[str, ...], level: float = stat
     95%. traversal: every tree at that traversal against homework_bvh, instead of each at its
     fastest against the homework tree."""
     base_name = BASELINE if traversal is None else SAME_TRAVERSAL_BASELINE
-    rows, ratios = [], []
+    rows = []
     for scene in families(df, scene_families):
         for n in sorted(set(df.loc[df["scene"] == scene, "n"])):
             at = df[(df["scene"] == scene) & (df["n"] == n)]
@@ -67,22 +66,20 @@ def table(df: pd.DataFrame, scene_families: tuple[str, ...], level: float = stat
             builders = sorted(set(build) & set(trace), key=lambda b: (b != base_name, b))
             for builder in builders:
                 b, (trav, t) = build[builder], trace[builder]
-                eb, et = stats.median_ci(b), stats.median_ci(t)
-                ratios.append(family.paired_ratio(t, th))
+                eb, et, r = stats.median_ci(b), stats.median_ci(t), stats.ratio_ci(t, th, level)
                 ks = stats.Estimate(math.nan, math.nan, math.nan) if builder == base_name \
                     else k_star_ci(b, t, bh, th, level)
                 row = {"scene": scene, "n": int(n), "builder": builder, "traversal": trav,
                        "baseline": base_name,
                        "build": eb.value, "build_lo": eb.lo, "build_hi": eb.hi,
                        "trace": et.value, "trace_lo": et.lo, "trace_hi": et.hi,
+                       "trace_ratio": r.value, "trace_ratio_lo": r.lo, "trace_ratio_hi": r.hi,
                        "k_star": ks.value, "k_star_lo": ks.lo, "k_star_hi": ks.hi}
                 for k in SPP:
                     e = stats.weighted_sum_ci(b, t, k)
                     row.update({f"total_{k}": e.value, f"total_{k}_lo": e.lo,
                                 f"total_{k}_hi": e.hi})
                 rows.append(row)
-    for row, r in zip(rows, family.estimates(ratios, level)):
-        row.update({"trace_ratio": r.value, "trace_ratio_lo": r.lo, "trace_ratio_hi": r.hi})
     return pd.DataFrame(rows)
 
 

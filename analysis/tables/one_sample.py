@@ -10,7 +10,6 @@ import math
 import pandas as pd
 
 from analysis import stats
-from analysis.stats import family
 from analysis.tables import break_even as tb
 from analysis.util import fmt
 
@@ -36,25 +35,22 @@ def table(df: pd.DataFrame, scene_families: tuple[str, ...]) -> pd.DataFrame:
     at_largest = tb.largest(be)
     k = sum(len(at) for at in at_largest.values())
     level = stats.bonferroni(max(1, k))
-    rows, totals, builds = [], [], []
+    rows = []
     for scene, at in at_largest.items():
         n = int(at["n"].iloc[0])
         base = be[(be["scene"] == scene) & (be["n"] == n) & (be["builder"] == tb.BASELINE)].iloc[0]
         bh, th = _series(df, scene, n, tb.BASELINE, base.traversal)
         for r in at.itertuples():
             bx, tx = _series(df, scene, n, r.builder, r.traversal)
-            totals.append(family.paired_combined([bx, tx, bh, th],
-                                                 lambda p, q, r_, s: (p + q) / (r_ + s)))
-            builds.append(family.paired_ratio(bx, bh))
+            total = stats.ratio_of_sums_ci(bx, tx, bh, th, level=level)
+            build = stats.ratio_ci(bx, bh, level)
             ks = tb.k_star_ci(bx, tx, bh, th, level)
             rows.append({"scene": scene, "n": n, "builder": r.builder, "traversal": r.traversal,
-                         "k_star": ks.value, "k_star_lo": ks.lo, "k_star_hi": ks.hi,
-                         "level": level})
-    for row, total, build in zip(rows, family.estimates(totals, level),
-                                 family.estimates(builds, level)):
-        row.update({"build_ratio": build.value, "build_ratio_lo": build.lo,
-                    "build_ratio_hi": build.hi, "total": total.value, "total_lo": total.lo,
-                    "total_hi": total.hi, "verdict": stats.verdict(total.lo, total.hi, CLAIMED)})
+                         "build_ratio": build.value, "build_ratio_lo": build.lo,
+                         "build_ratio_hi": build.hi, "total": total.value,
+                         "total_lo": total.lo, "total_hi": total.hi, "k_star": ks.value,
+                         "k_star_lo": ks.lo, "k_star_hi": ks.hi, "level": level,
+                         "verdict": stats.verdict(total.lo, total.hi, CLAIMED)})
     return pd.DataFrame(rows)
 
 

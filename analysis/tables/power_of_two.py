@@ -10,7 +10,6 @@ from dataclasses import dataclass
 import pandas as pd
 
 from analysis import stats
-from analysis.stats import family
 from analysis.util import fmt
 
 NAME = "power_of_two"
@@ -76,19 +75,17 @@ def pair_ns(ns: list[int]) -> list[tuple[int, int, int]]:
 
 
 def pairs(df: pd.DataFrame, level: float | None = None) -> list[Pair]:
-    """Every pair of pair_ns, at `level` (default: Bonferroni over all of them); the box-test
-    ratios are one family and the trace ratios another (analysis.stats.family)."""
+    """Every pair of pair_ns, at `level` (default: Bonferroni over all of them)."""
     t = trace_rows(df)
     found = pair_ns([int(n) for n in set(t["n"])])
     level = stats.bonferroni(max(1, len(found))) if level is None else level
-    rows = [(t[t["n"] == n], t[t["n"] == perfect]) for _, n, perfect in found]
-    boxes = family.estimates([family.paired_ratio(at["box_tests_per_ray"],
-                                                  base["box_tests_per_ray"]) for at, base in rows],
-                             level)
-    traces = family.estimates([family.paired_ratio(at["seconds"], base["seconds"])
-                               for at, base in rows], level)
-    return [Pair(k, n - (1 << k), n, perfect, box, trace)
-            for (k, n, perfect), box, trace in zip(found, boxes, traces)]
+    out = []
+    for k, n, perfect in found:
+        at, base = t[t["n"] == n], t[t["n"] == perfect]
+        box = stats.ratio_ci(at["box_tests_per_ray"], base["box_tests_per_ray"], level)
+        trace = stats.ratio_ci(at["seconds"], base["seconds"], level)
+        out.append(Pair(k, n - (1 << k), n, perfect, box, trace))
+    return out
 
 
 def counters_at(df: pd.DataFrame, n: int) -> dict[str, float]:

@@ -194,7 +194,7 @@ def _wait(proc: subprocess.Popen, read_fd: int, write_fd: int,
                 _kill_group(proc.pid)  # what it left behind holds its pipes open
             elif time.monotonic() - ended_at > GRACE:
                 break  # a pipe held by something that left its group: stop reading it
-        if not open_streams:  # only the exit to wait for: wait for it, not for a tick
+        if not open_streams:  # only the exit to wait for: Popen.wait sees it within ~1 ms
             try:
                 proc.wait(timeout=TICK)
             except subprocess.TimeoutExpired:

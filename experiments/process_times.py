@@ -132,8 +132,9 @@ def _one_run(binary: Path, n: int, cpus: list[int] | None) -> dict:
     The wall time is the runner's clock around /usr/bin/time (whose own %e counts in steps of
     10 ms, 1.4% of the smallest run here). That clock also counts the runner's own start of the
     child (fork, the child's pinning before exec, its reader threads) and /usr/bin/time's:
-    /usr/bin/time /bin/true took 20-21 ms so, 3% of the smallest run; once the child's pipes
-    close, children.run waits on its exit rather than polling for it."""
+    /usr/bin/time /bin/true took 20-21 ms so, 3% of the smallest run. Once the child's pipes
+    close, children.run waits for its exit by Popen.wait, which polls from 1 ms up, so a prompt
+    exit is seen within about a millisecond."""
     with tempfile.NamedTemporaryFile("r", suffix=".time") as timing, \
             tempfile.TemporaryDirectory() as images:
         started = time.perf_counter()

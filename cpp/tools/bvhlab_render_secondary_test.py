@@ -6,6 +6,7 @@ import json
 from pathlib import Path
 
 import pytest
+from matplotlib.image import imread
 
 from bvhlab_render_test import PNG, USAGE, embree_built, render
 
@@ -44,7 +45,7 @@ def test_occlusion_flags_exactly_the_rays_that_hit(tree: list[str]) -> None:
     assert report["secondary_checksum"] is None
 
 
-def test_spp_scales_the_rays_and_one_is_the_first_of_each_pixel() -> None:
+def test_one_ray_a_hit_pixel_with_spp_1() -> None:
     one = secondary("--secondary", "diffuse", "--spp", "1")
     assert one["secondary_rays"] == RAYS // 4 == one["hit_pixels"]
 
@@ -73,13 +74,20 @@ def test_list_names_the_secondary_traversals() -> None:
         listed["secondary_traversals"])
 
 
-def test_ambient_occlusion_and_the_heatmap_of_the_diffuse_rays_are_images(tmp_path: Path) -> None:
+def test_ambient_occlusion_shows_each_hit_pixels_share_of_open_rays(tmp_path: Path) -> None:
     report = secondary("--builder", "sah_binned", "--secondary", "occlusion", "--spp", "16",
                        "--ao", str(tmp_path / "ao.png"), "--secondary-heatmap",
-                       str(tmp_path / "box.png"))
+                       str(tmp_path / "box.png"), "--out", str(tmp_path / "render.png"))
     assert report["secondary_rays"] == 16 * report["hit_pixels"]
     for name in ("ao.png", "box.png"):
         assert (tmp_path / name).read_bytes().startswith(PNG)
+    ao, render = (imread(tmp_path / name)[..., :3] for name in ("ao.png", "render.png"))
+    grey = (ao[..., 0] == ao[..., 2])  # background is bluish, occlusion grey
+    background = render[0, 0]  # the image's corner sees no sphere at N = 100
+    assert (grey == ~(render == background).all(axis=-1)).all()  # the same pixels hit
+    assert grey.sum() == report["hit_pixels"]
+    share = 1 - report["secondary_hits"] / report["secondary_rays"]
+    assert abs(float(ao[grey, 0].mean()) - share) < 1 / 255
 
 
 @pytest.mark.parametrize("args, words", [

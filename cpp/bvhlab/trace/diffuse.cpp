@@ -44,7 +44,7 @@ std::vector<Ray> diffuse_rays(std::span<const Sphere> leaf_spheres, const Camera
       const Hit& h = image[std::size_t(y) * std::size_t(camera.width) + std::size_t(x)];
       if (h.prim == kNoHit) continue;
       if (h.leaf >= leaf_spheres.size())
-        throw std::invalid_argument("diffuse rays: a primary hit names no sphere of the tree");
+        throw std::logic_error("diffuse rays: a primary hit names no sphere of the tree");
       const Sphere& s = leaf_spheres[h.leaf];
       const Ray primary = camera.primary_ray(x, y);
       const Vec3 p = primary.origin + h.t * primary.dir;

@@ -5,8 +5,9 @@
 // Malley's method (a uniform point of the unit disc lifted to the hemisphere), into the
 // orthonormal basis of Duff et al., "Building an Orthonormal Basis, Revisited" (JCGT 2017). The
 // two uniforms of each ray, u1 then u2, come from one SplitMix64 seeded kDiffuseSeed through the
-// scene's float conversion, so the rays are the same on every machine and in any other
-// implementation that follows these steps in float without contractions.
+// scene's float conversion, so any implementation that follows these steps in float without
+// contractions makes the same rays, given the same std::cos, std::sin and std::cbrt (the C
+// library need not round those correctly: another one may differ in a last bit).
 
 #include <cstdint>
 #include <span>

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -15,6 +16,8 @@
 
 namespace bvhlab {
 namespace {
+
+constexpr uint64_t kFirstRaysHash = 17429899692929535638ull;
 
 TEST(DiffuseRays, DirectionsAreUnitAndAboveTheSurfaceForAnyNormal) {
   SplitMix64 rng(5);
@@ -106,6 +109,28 @@ TEST(DiffuseRays, FastestTraversalsAreTheFloatBruteForceBitForBit) {
       }
     }
   }
+}
+
+/* FNV-1a over the bits of every field of `rays`. */
+uint64_t bits_hash(std::span<const Ray> rays) {
+  uint64_t h = 0xcbf29ce484222325ull;
+  for (const Ray& r : rays)
+    for (const float f :
+         {r.origin.x, r.origin.y, r.origin.z, r.dir.x, r.dir.y, r.dir.z, r.tmin, r.tmax})
+      for (int byte = 0; byte < 4; ++byte)
+        h = (h ^ ((std::bit_cast<uint32_t>(f) >> (8 * byte)) & 0xff)) * 0x100000001b3ull;
+  return h;
+}
+
+// The first thousand rays at N = 1000, K = 4, bit for bit as this implementation makes them (an
+// independent implementation of the same steps agreed with it on every bit of 10,608 rays from
+// random spheres and hits): a last bit changed anywhere in the steps, by an operation reordered
+// or contracted, changes the hash.
+TEST(DiffuseRays, TheFirstRaysBitForBit) {
+  const Image im(1000);
+  const std::vector<Ray> rays = diffuse_rays(im.trees.bvh_spheres, im.camera, im.primary.hits, 4);
+  ASSERT_GE(rays.size(), 1000u);
+  EXPECT_EQ(bits_hash(std::span(rays).first(1000)), kFirstRaysHash);
 }
 
 // An independent implementation of these rays, from Embree's primary hits and, we take it, with

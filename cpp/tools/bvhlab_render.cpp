@@ -1,7 +1,7 @@
 // bvhlab-render: builds a tree (the homework's, an explicit BVH, or Embree's) over one of the
 // seeded scenes, traces one image (and, if asked, diffuse rays from its hits) and prints what
-// it cost as one JSON object. A failure is one
-// line on stderr and an exit status by its kind (cli/exit_code.h); no file is left half-written.
+// it cost as one JSON object. A failure is one line on stderr and an exit status by its kind
+// (cli/exit_code.h); no file is left half-written.
 
 #include <signal.h>
 

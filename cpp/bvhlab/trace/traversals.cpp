@@ -93,9 +93,9 @@ std::vector<Traversal> make_table() {
   add_homework<Stack>(t, "stack", slabs);
   add_homework<Recursive>(t, "recursive", slabs);
   t.push_back({"packet16_avx512", TreeKind::bvh, 16, "williams", false, "packet16", kClosestAndAny,
-               false, cpu_has_avx512, trace_packet16_avx512, count_packet16_avx512});
+               true, cpu_has_avx512, trace_packet16_avx512, count_packet16_avx512});
   t.push_back({"packet16_scalar", TreeKind::bvh, 16, "williams", false, "packet16", kClosestAndAny,
-               false, cpu_has_any, trace_packet16_scalar, count_packet16_scalar});
+               true, cpu_has_any, trace_packet16_scalar, count_packet16_scalar});
   t.push_back({"binary", TreeKind::bvh, 1, "williams", false, "", kClosestAndAny, true, cpu_has_any,
                &EachRay<BvhView, Binary>::trace, &EachRay<BvhView, Binary>::counted});
   t.push_back({"wide8_avx512", TreeKind::wide_bvh, 1, "williams", false, "wide8", kClosestAndAny,

@@ -223,8 +223,10 @@ TEST_P(EveryLine, AnyHitIsOcclusion) {
   EXPECT_LE(ill, total / 1000) << "too many rays excused as ill-conditioned";
 }
 
-// An early exit is real: no ray does more work for any-hit than for closest-hit, and over many
-// rays any-hit does less. Without one, any-hit is closest-hit's answer exactly.
+// An early exit is real: over many rays any-hit does less work than closest-hit, and with a ray
+// at a time no ray does more. (In a packet a lane's path depends on the other lanes, whose early
+// exits can change the order it meets the nodes in, so there only the total is bounded.)
+// Without an early exit, any-hit is closest-hit's answer exactly.
 TEST_P(EveryLine, AnyHitExitsEarlyOrSaysItDoesNot) {
   const Fixture& f = fixture(4096);
   const TreeView tree = f.trees.view(line().tree);
@@ -242,7 +244,7 @@ TEST_P(EveryLine, AnyHitExitsEarlyOrSaysItDoesNot) {
   for (std::size_t i = 0; i < f.rays.size(); ++i) {
     const uint64_t c = closest_work[i].box_tests + closest_work[i].sphere_tests;
     const uint64_t a = any_work[i].box_tests + any_work[i].sphere_tests;
-    ASSERT_LE(a, c) << "ray " << i;
+    if (!line().traces_packets()) ASSERT_LE(a, c) << "ray " << i;
     closest_total += c, any_total += a;
   }
   if (line().any_exits_early) {

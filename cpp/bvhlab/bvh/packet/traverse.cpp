@@ -16,9 +16,20 @@ inline void count(Stats& stats, LaneMask mask, uint64_t TraversalStats::*field, 
     for (int i = 0; i < times; ++i) stats.add(mask, field);
 }
 
-template <class Kernel, class Stats>
+/* The lanes of `mask` that have a hit. */
+inline LaneMask hit_lanes(const PacketHits& best, LaneMask mask) {
+  LaneMask hit = 0;
+  for (LaneMask m = mask; m != 0; m &= m - 1) {
+    const int l = __builtin_ctz(m);
+    hit |= best.prim[l] != kNoHit ? LaneMask{1} << l : 0;
+  }
+  return hit;
+}
+
+template <Query query, class Kernel, class Stats>
 inline void trace_packet(const BvhView& bvh, const RayPacket& p, PacketHits& best, Stats& stats) {
   if (bvh.nodes.empty()) return;
+  LaneMask done = 0;  // any-hit: lanes that have found a sphere, which go no further
   alignas(64) float entry[2][kPacketSize];
   count(stats, p.valid, &TraversalStats::box_tests);
   LaneMask active = Kernel::box(bvh.nodes[0].box, p, best, p.valid, entry[0]);
@@ -35,6 +46,10 @@ inline void trace_packet(const BvhView& bvh, const RayPacket& p, PacketHits& bes
     if (node.is_leaf()) {
       count(stats, active, &TraversalStats::sphere_tests, int(node.count));
       Kernel::leaf(bvh.prim_ids, bvh.leaf_spheres, node.first, node.count, p, active, best);
+      if constexpr (query == Query::any) {
+        done |= hit_lanes(best, active);
+        if ((p.valid & ~done) == 0) return;
+      }
     } else {
       count(stats, active, &TraversalStats::box_tests, 2);
       const LaneMask left = Kernel::box(bvh.nodes[node.first].box, p, best, active, entry[0]);
@@ -57,26 +72,32 @@ inline void trace_packet(const BvhView& bvh, const RayPacket& p, PacketHits& bes
     active = 0;
     while (active == 0 && size > 0) {  // lanes that have found nearer hits since drop out
       const Pending pending = stack[--size];
-      count(stats, pending.lanes, &TraversalStats::box_tests);
+      const LaneMask lanes = pending.lanes & ~done;
+      if (lanes == 0) continue;
+      count(stats, lanes, &TraversalStats::box_tests);
       at = pending.node;
-      active = Kernel::box(bvh.nodes[at].box, p, best, pending.lanes, entry[0]);
+      active = Kernel::box(bvh.nodes[at].box, p, best, lanes, entry[0]);
     }
   }
 }
 
+template <Query q>
 void scalar_fast(const BvhView& b, const RayPacket& p, PacketHits& h, NoStats& s) {
-  trace_packet<PacketScalar>(b, p, h, s);
+  trace_packet<q, PacketScalar>(b, p, h, s);
 }
+template <Query q>
 void scalar_counted(const BvhView& b, const RayPacket& p, PacketHits& h, PacketStats& s) {
-  trace_packet<PacketScalar>(b, p, h, s);
+  trace_packet<q, PacketScalar>(b, p, h, s);
 }
+template <Query q>
 BVHLAB_AVX512 __attribute__((flatten)) void avx512_fast(const BvhView& b, const RayPacket& p,
                                                         PacketHits& h, NoStats& s) {
-  trace_packet<PacketAvx512>(b, p, h, s);
+  trace_packet<q, PacketAvx512>(b, p, h, s);
 }
+template <Query q>
 BVHLAB_AVX512 __attribute__((flatten)) void avx512_counted(const BvhView& b, const RayPacket& p,
                                                            PacketHits& h, PacketStats& s) {
-  trace_packet<PacketAvx512>(b, p, h, s);
+  trace_packet<q, PacketAvx512>(b, p, h, s);
 }
 
 /* Lanes that hold a ray to trace: those of `lanes` whose interval is not empty. */
@@ -92,7 +113,7 @@ template <class Stats>
 using PacketFn = void (*)(const BvhView&, const RayPacket&, PacketHits&, Stats&);
 
 /* A batch 16 consecutive rays a packet (the last may be short), chunks of whole packets shared
-   among threads. Any-hit is closest-hit here. Each Stats is its own instantiation, so the timed
+   among threads. Each Stats is its own instantiation, so the timed
    one copies no counts; `stats` is empty on the timed path. */
 template <class Stats, PacketFn<Stats> trace>
 void packet_batch(const TreeView& tree, std::span<const Ray> rays, std::span<Hit> hits,
@@ -116,21 +137,29 @@ void packet_batch(const TreeView& tree, std::span<const Ray> rays, std::span<Hit
 
 }  // namespace
 
-void trace_packet16_avx512(const TreeView& t, std::span<const Ray> r, Query, std::span<Hit> h,
+void trace_packet16_avx512(const TreeView& t, std::span<const Ray> r, Query q, std::span<Hit> h,
                            int threads) {
-  packet_batch<NoStats, avx512_fast>(t, r, h, {}, threads);
+  if (q == Query::closest)
+    return packet_batch<NoStats, avx512_fast<Query::closest>>(t, r, h, {}, threads);
+  packet_batch<NoStats, avx512_fast<Query::any>>(t, r, h, {}, threads);
 }
-void count_packet16_avx512(const TreeView& t, std::span<const Ray> r, Query, std::span<Hit> h,
+void count_packet16_avx512(const TreeView& t, std::span<const Ray> r, Query q, std::span<Hit> h,
                            std::span<TraversalStats> s, int threads) {
-  packet_batch<PacketStats, avx512_counted>(t, r, h, s, threads);
+  if (q == Query::closest)
+    return packet_batch<PacketStats, avx512_counted<Query::closest>>(t, r, h, s, threads);
+  packet_batch<PacketStats, avx512_counted<Query::any>>(t, r, h, s, threads);
 }
-void trace_packet16_scalar(const TreeView& t, std::span<const Ray> r, Query, std::span<Hit> h,
+void trace_packet16_scalar(const TreeView& t, std::span<const Ray> r, Query q, std::span<Hit> h,
                            int threads) {
-  packet_batch<NoStats, scalar_fast>(t, r, h, {}, threads);
+  if (q == Query::closest)
+    return packet_batch<NoStats, scalar_fast<Query::closest>>(t, r, h, {}, threads);
+  packet_batch<NoStats, scalar_fast<Query::any>>(t, r, h, {}, threads);
 }
-void count_packet16_scalar(const TreeView& t, std::span<const Ray> r, Query, std::span<Hit> h,
+void count_packet16_scalar(const TreeView& t, std::span<const Ray> r, Query q, std::span<Hit> h,
                            std::span<TraversalStats> s, int threads) {
-  packet_batch<PacketStats, scalar_counted>(t, r, h, s, threads);
+  if (q == Query::closest)
+    return packet_batch<PacketStats, scalar_counted<Query::closest>>(t, r, h, s, threads);
+  packet_batch<PacketStats, scalar_counted<Query::any>>(t, r, h, s, threads);
 }
 
 }  // namespace bvhlab

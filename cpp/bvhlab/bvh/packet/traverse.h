@@ -6,8 +6,8 @@
 // tested again when it is popped, against their nearest hits by then. Leaves test their spheres
 // for the lanes that reached them. Every lane's hit is the one the single-ray traversal finds:
 // each lane sees the same tests with the same arithmetic, and a node is left out for a lane only
-// when that lane's own box test fails. Lanes whose ray has tmin > tmax take no part. There is no
-// early exit: an any-hit query is answered by the closest-hit traversal.
+// when that lane's own box test fails. Lanes whose ray has tmin > tmax take no part. An any-hit
+// query drops a lane once a leaf gives it a hit, and ends when every lane has one.
 
 #include <span>
 

@@ -159,6 +159,13 @@ def orphans(process_group: int) -> list[int]:
     return found
 
 
+def _default_interrupts() -> None:
+    """A background job of a shell, or nohup, starts the tests with SIGINT or SIGHUP ignored,
+    which a command would inherit: it gets their default action, as a terminal's job would."""
+    for s in (signal.SIGINT, signal.SIGHUP):
+        signal.signal(s, signal.SIG_DFL)
+
+
 def run_and_signal_when(command: Sequence[str], signum: int, ready: Callable[[], bool],
                         cwd: Path | None = None, env: dict[str, str] | None = None,
                         timeout: float = 300) -> Outcome:
@@ -166,7 +173,8 @@ def run_and_signal_when(command: Sequence[str], signum: int, ready: Callable[[],
     `signum` and waits for it to end. Raises AssertionError if the command ends first, so that a
     test whose moment never came fails instead of passing unsignalled."""
     proc = subprocess.Popen(list(command), stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            text=True, cwd=cwd, env=env, start_new_session=True)
+                            text=True, cwd=cwd, env=env, start_new_session=True,
+                            preexec_fn=_default_interrupts)
     try:
         deadline = time.monotonic() + timeout
         while not ready():

@@ -115,6 +115,12 @@ const std::string& Options::text(const std::string& name) const {
   return values_.at(name);
 }
 
+std::string comma_list(const std::vector<std::string_view>& names) {
+  std::string out;
+  for (std::string_view n : names) out += (out.empty() ? "" : ", ") + std::string(n);
+  return out;
+}
+
 std::optional<uint64_t> whole_number(std::string_view text) {
   uint64_t x = 0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), x);

@@ -19,6 +19,9 @@
 
 namespace bvhlab::cli {
 
+/* Names as help and error text: "a, b, c". */
+std::string comma_list(const std::vector<std::string_view>& names);
+
 /* `text` as a whole number, nothing before or after it; nullopt if it is not one. */
 std::optional<uint64_t> whole_number(std::string_view text);
 

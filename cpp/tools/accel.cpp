@@ -1,6 +1,7 @@
 #include "accel.h"
 
-#include <chrono>
+#include "clock.h"
+
 #include <stdexcept>
 
 #include "bvhlab/bvh/bvh.h"
@@ -16,12 +17,6 @@
 namespace bvhlab::cli {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 /* The homework's complete tree: slots from the scene's definition, the build, and the spheres
    made again in leaf order; the scene is never held in scene order. */

@@ -5,7 +5,6 @@
 
 #include <signal.h>
 
-#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <limits>
@@ -20,17 +19,15 @@
 #include "bvhlab/trace/frame_diff.h"
 #include "bvhlab/trace/trace.h"
 #include "cli/build_info.h"
+#include "clock.h"
 #include "render_request.h"
 #include "secondary_trace.h"
 
 namespace {
 
 using namespace bvhlab;
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+using cli::Clock;
+using cli::seconds_since;
 
 /* `text` on stdout in full, or a Failure naming what was lost. */
 void print(const std::string& what, const std::string& text) {

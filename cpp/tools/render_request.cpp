@@ -18,12 +18,6 @@ namespace bvhlab::cli {
 
 namespace {
 
-std::string join(const std::vector<std::string_view>& names) {
-  std::string out;
-  for (std::string_view n : names) out += (out.empty() ? "" : ", ") + std::string(n);
-  return out;
-}
-
 std::vector<std::string_view> builder_names() {
   std::vector<std::string_view> names;
   for (const BuilderInfo& b : builders()) names.push_back(b.name);
@@ -67,7 +61,7 @@ void require_known(const std::string& option, const std::string& name,
                    const std::vector<std::string_view>& known) {
   for (std::string_view k : known)
     if (k == name) return;
-  throw UsageError("unknown --" + option + " '" + name + "' (one of " + join(known) + ")");
+  throw UsageError("unknown --" + option + " '" + name + "' (one of " + comma_list(known) + ")");
 }
 
 /* Fails now, before any work, on an output that could not be written: an extension that is no
@@ -168,13 +162,13 @@ std::unique_ptr<Options> render_options() {
       "scenes, traces one image (and, with --secondary, diffuse rays from its hits), prints "
       "what it cost as one JSON object and writes the images asked for. Options take their "
       "value as --name VALUE or --name=VALUE.");
-  o->value("scene", "uniform", "NAME", "scene family: " + join(scene_names()));
+  o->value("scene", "uniform", "NAME", "scene family: " + comma_list(scene_names()));
   o->value("spheres", "1000", "N", "number of spheres N");
   o->value("seed", std::to_string(kDefaultSeed), "N", "scene seed (splitmix64)");
   o->value("width", "512", "N", "image width in pixels");
   o->value("height", "512", "N", "image height in pixels");
   o->value("builder", std::string(builders().front().name), "NAME",
-           "tree builder: " + join(builder_names()));
+           "tree builder: " + comma_list(builder_names()));
   o->value("leaf-size", std::to_string(BvhConfig{}.max_leaf_size), "N",
            "most spheres a leaf of an explicit BVH holds, 1 to " +
                std::to_string(BvhConfig::kMaxLeafSize));
@@ -190,12 +184,12 @@ std::unique_ptr<Options> render_options() {
                " (default: the \"cutoff\" of " + tuned_path().string() +
                " where that file exists, else " + std::to_string(kDefaultCutoff) + ")");
   o->value("traversal", "", "NAME",
-           "traversal: " + join(traversal_names()) + " for the homework's tree (default " +
-               std::string(kDefaultTraversal) + "); " + join(bvh_traversal_names()) +
-               " for an explicit BVH (default packet16); " + join(kEmbreeTraversals) +
+           "traversal: " + comma_list(traversal_names()) + " for the homework's tree (default " +
+               std::string(kDefaultTraversal) + "); " + comma_list(bvh_traversal_names()) +
+               " for an explicit BVH (default packet16); " + comma_list(kEmbreeTraversals) +
                " with --embree (default " + std::string(kDefaultEmbreeTraversal) + ")");
   o->value("slab", std::string(kDefaultSlab), "NAME",
-           "the homework's tree's box test: " + join(slab_names()));
+           "the homework's tree's box test: " + comma_list(slab_names()));
   o->value("threads", "1", "N",
            "threads for the build and the trace (the same image for any count)");
   const std::string formats = " (" + image_extensions() + ")";

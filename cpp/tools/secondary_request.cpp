@@ -9,12 +9,6 @@ namespace {
 constexpr std::string_view kKinds[] = {"diffuse", "occlusion"};
 constexpr int kMaxSpp = 1024;
 
-std::string join(const std::vector<std::string_view>& names) {
-  std::string out;
-  for (std::string_view n : names) out += (out.empty() ? "" : ", ") + std::string(n);
-  return out;
-}
-
 }  // namespace
 
 void add_secondary_options(Options& o) {
@@ -61,7 +55,7 @@ SecondaryRequest secondary_request(const Options& opt, const std::string& image_
   if (t == nullptr || t->tree != image.tree)
     throw UsageError("--secondary-traversal '" + s.traversal + "' is not a traversal of the " +
                      kind + " tree the image is traced in (one of " +
-                     join(traversal_names(image.tree)) + ")");
+                     comma_list(traversal_names(image.tree)) + ")");
   if (!t->supported())
     throw UsageError("--secondary-traversal " + s.traversal +
                      " needs an instruction set this CPU lacks");

@@ -1,19 +1,18 @@
 #include "secondary_trace.h"
 
-#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <span>
 #include <string>
 
 #include "bvhlab/trace/diffuse.h"
+#include "bvhlab/trace/trace.h"
 #include "bvhlab/trace/traversals.h"
+#include "clock.h"
 
 namespace bvhlab::cli {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 /* The first ray whose two answers differ, or -1: for occlusion only the flag is the answer. */
 std::ptrdiff_t first_difference(std::span<const Hit> a, std::span<const Hit> b, Query query) {
@@ -48,13 +47,10 @@ SecondaryResult trace_secondary(const RenderRequest& r, const Accel& accel, cons
   const auto start = Clock::now();
   accel.trace_rays(traversal, rays, r.secondary.query, hits, r.threads);
   SecondaryResult s;
-  s.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  s.seconds = seconds_since(start);
   s.rays = rays.size();
-  for (const Hit& h : hits) {
-    if (h.prim == kNoHit) continue;
-    ++s.hits;
-    if (r.secondary.query == Query::closest) s.checksum += uint64_t(h.prim) + 1;
-  }
+  s.hits = hit_pixels(hits);
+  if (r.secondary.query == Query::closest) s.checksum = checksum(hits);
   if (r.counts && traversal.counts()) {
     std::vector<Hit> counted(rays.size());
     std::vector<TraversalStats> stats(rays.size());

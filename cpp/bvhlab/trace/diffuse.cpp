@@ -6,6 +6,7 @@
 
 #include "bvhlab/geom/rng.h"
 #include "bvhlab/scene/scene.h"
+#include "bvhlab/trace/trace.h"
 
 namespace bvhlab {
 
@@ -34,10 +35,8 @@ std::vector<Ray> diffuse_rays(std::span<const Sphere> leaf_spheres, const Camera
   if (image.size() != std::size_t(camera.width) * std::size_t(camera.height))
     throw std::invalid_argument("diffuse rays: the image does not match the camera");
   const float scene_radius = uniform_radius(leaf_spheres.size());
-  std::size_t hit_pixels = 0;
-  for (const Hit& h : image) hit_pixels += h.prim != kNoHit ? 1 : 0;
   std::vector<Ray> rays;
-  rays.reserve(hit_pixels * std::size_t(spp));
+  rays.reserve(hit_pixels(image) * std::size_t(spp));
   SplitMix64 rng(kDiffuseSeed);
   for (int y = 0; y < camera.height; ++y) {
     for (int x = 0; x < camera.width; ++x) {

@@ -72,8 +72,11 @@ inline void trace_packet(const BvhView& bvh, const RayPacket& p, PacketHits& bes
     active = 0;
     while (active == 0 && size > 0) {  // lanes that have found nearer hits since drop out
       const Pending pending = stack[--size];
-      const LaneMask lanes = pending.lanes & ~done;
-      if (lanes == 0) continue;
+      LaneMask lanes = pending.lanes;
+      if constexpr (query == Query::any) {  // the closest-hit path stays as it was timed
+        lanes &= ~done;
+        if (lanes == 0) continue;
+      }
       count(stats, lanes, &TraversalStats::box_tests);
       at = pending.node;
       active = Kernel::box(bvh.nodes[at].box, p, best, lanes, entry[0]);

@@ -4,6 +4,7 @@
 
 #include "bvhlab/bvh/traverse.h"
 #include "bvhlab/bvh/wide/kernels.h"
+#include "bvhlab/bvh/wide/leaf_kernels.h"
 #include "bvhlab/homework/traverse.h"
 #include "bvhlab/trace/batch.h"
 
@@ -25,6 +26,16 @@ inline void sort_by_entry(int k, float* dist, uint32_t* lanes) {
     dist[j] = d;
     lanes[j] = l;
   }
+}
+
+/* A leaf's spheres: a lane a sphere with AVX-512 (leaf_kernels.h), one after another else. */
+template <class Kernel, Query query, class Stats>
+inline bool test_leaf(const WideView& w, uint32_t first, uint32_t count, const Ray& ray, Hit& best,
+                      Stats& stats) {
+  if constexpr (std::is_same_v<Kernel, WideAvx512>)
+    return SphereLanes16::leaf<query>(w.prim_ids, w.leaf_spheres, first, count, ray, best, stats);
+  else
+    return test_bvh_leaf<query>(w.prim_ids, w.leaf_spheres, first, count, ray, best, stats);
 }
 
 /* The loop, shared by every node test; each entry point below flattens it into its own
@@ -58,8 +69,7 @@ inline Hit trace_wide(const WideView& w, const Ray& ray, Stats& stats) {
         continue;
       }
       ++stats.nodes_visited;
-      if (test_bvh_leaf<query>(w.prim_ids, w.leaf_spheres, node.ref[lanes[0]], node.count[lanes[0]],
-                               ray, best, stats))
+      if (test_leaf<Kernel, query>(w, node.ref[lanes[0]], node.count[lanes[0]], ray, best, stats))
         return best;
     }
     for (;;) {
@@ -71,8 +81,7 @@ inline Hit trace_wide(const WideView& w, const Ray& ray, Stats& stats) {
         break;
       }
       ++stats.nodes_visited;
-      if (test_bvh_leaf<query>(w.prim_ids, w.leaf_spheres, p.ref, p.count, ray, best, stats))
-        return best;
+      if (test_leaf<Kernel, query>(w, p.ref, p.count, ray, best, stats)) return best;
     }
   }
 }

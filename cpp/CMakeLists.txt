@@ -21,6 +21,7 @@ add_library(bvhlab STATIC
   bvhlab/bvh/packet/traverse.cpp
   bvhlab/trace/trace.cpp
   bvhlab/trace/diffuse.cpp
+  bvhlab/trace/sorted.cpp
   bvhlab/trace/frame_diff.cpp
 )
 target_include_directories(bvhlab PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>

@@ -10,6 +10,7 @@
 #include "bvhlab/geom/slab.h"
 #include "bvhlab/homework/traverse_recursive.h"
 #include "bvhlab/homework/traverse_stack.h"
+#include "bvhlab/trace/sorted.h"
 #include "bvhlab/util/cpu_features.h"
 #include "bvhlab/util/registry.h"
 #if BVHLAB_WITH_EMBREE
@@ -96,6 +97,14 @@ std::vector<Traversal> make_table() {
                true, cpu_has_avx512, trace_packet16_avx512, count_packet16_avx512});
   t.push_back({"packet16_scalar", TreeKind::bvh, 16, "williams", false, "packet16", kClosestAndAny,
                true, cpu_has_any, trace_packet16_scalar, count_packet16_scalar});
+  // The packet traversals again on the batch sorted for coherence (trace/sorted.h): for
+  // incoherent rays; on an image the sort only costs.
+  t.push_back({"sorted_packet16_avx512", TreeKind::bvh, 16, "williams", false, "sorted_packet16",
+               kClosestAndAny, true, cpu_has_avx512, sorted_trace<trace_packet16_avx512>,
+               sorted_count<count_packet16_avx512>});
+  t.push_back({"sorted_packet16_scalar", TreeKind::bvh, 16, "williams", false, "sorted_packet16",
+               kClosestAndAny, true, cpu_has_any, sorted_trace<trace_packet16_scalar>,
+               sorted_count<count_packet16_scalar>});
   t.push_back({"binary", TreeKind::bvh, 1, "williams", false, "", kClosestAndAny, true, cpu_has_any,
                &EachRay<BvhView, Binary>::trace, &EachRay<BvhView, Binary>::counted});
   t.push_back({"wide8_avx512", TreeKind::wide_bvh, 1, "williams", false, "wide8", kClosestAndAny,

@@ -106,7 +106,8 @@ TEST(TraversalRegistry, LookupByNameAliasAndBoxTest) {
   for (const TreeKind k : {TreeKind::homework, TreeKind::bvh, TreeKind::wide_bvh, TreeKind::embree})
     per_kind += traversal_names(k).size();
   EXPECT_EQ(per_kind, all.size());
-  EXPECT_EQ(traversal_aliases(TreeKind::bvh), std::vector<std::string_view>{"packet16"});
+  EXPECT_EQ(traversal_aliases(TreeKind::bvh),
+            (std::vector<std::string_view>{"packet16", "sorted_packet16"}));
 }
 
 TEST(TraversalRegistry, PacketLinesAreThoseThatTraceRaysTogether) {
@@ -115,19 +116,22 @@ TEST(TraversalRegistry, PacketLinesAreThoseThatTraceRaysTogether) {
     EXPECT_EQ(t.traces_packets(), t.rays_per_packet > 1) << t.name;
     // A batch is cut into chunks of whole packets.
     EXPECT_EQ(kBatchChunk % std::size_t(t.rays_per_packet), 0u) << t.name;
-    // The packet16 lines and Embree's rtcIntersect16 trace 16 rays together; no other line does.
-    const bool sixteen = t.alias == "packet16" || t.name == "rtcIntersect16";
+    // The packet16 lines, sorted or not, and Embree's rtcIntersect16 trace 16 rays together; no
+    // other line does.
+    const bool sixteen =
+        t.alias == "packet16" || t.alias == "sorted_packet16" || t.name == "rtcIntersect16";
     EXPECT_EQ(t.rays_per_packet, sixteen ? 16 : 1) << t.name;
   }
   EXPECT_EQ(packet_traversal_names(TreeKind::bvh),
-            (std::vector<std::string_view>{"packet16_avx512", "packet16_scalar"}));
+            (std::vector<std::string_view>{"packet16_avx512", "packet16_scalar",
+                                           "sorted_packet16_avx512", "sorted_packet16_scalar"}));
   EXPECT_TRUE(packet_traversal_names(TreeKind::homework).empty());
   EXPECT_TRUE(packet_traversal_names(TreeKind::wide_bvh).empty());
   std::vector<std::string_view> every_kind;
   for (const TreeKind k : {TreeKind::homework, TreeKind::bvh, TreeKind::wide_bvh, TreeKind::embree})
     for (const std::string_view name : packet_traversal_names(k)) every_kind.push_back(name);
   EXPECT_EQ(all_packet_traversal_names(), every_kind);
-  EXPECT_EQ(every_kind.size(), BVHLAB_WITH_EMBREE ? 3u : 2u);
+  EXPECT_EQ(every_kind.size(), BVHLAB_WITH_EMBREE ? 5u : 4u);
 }
 
 /* Rays and both brute forces' answers over one scene, made once per size. */
@@ -244,7 +248,9 @@ TEST_P(EveryLine, AnyHitExitsEarlyOrSaysItDoesNot) {
   for (std::size_t i = 0; i < f.rays.size(); ++i) {
     const uint64_t c = closest_work[i].box_tests + closest_work[i].sphere_tests;
     const uint64_t a = any_work[i].box_tests + any_work[i].sphere_tests;
-    if (!line().traces_packets()) ASSERT_LE(a, c) << "ray " << i;
+    if (!line().traces_packets()) {
+      ASSERT_LE(a, c) << "ray " << i;
+    }
     closest_total += c, any_total += a;
   }
   if (line().any_exits_early) {

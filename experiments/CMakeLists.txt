@@ -1,12 +1,13 @@
 # One Google Benchmark binary per experiment: experiments/NAME.cpp -> bin/bench_NAME, declared
 # (what to run, with which arguments and repetitions) by experiments/NAME.json. Without Embree
-# (BVHLAB_WITH_EMBREE=OFF) bench_embree is not built, and bin/bvhlab_build.json says why, for
-# the runner to skip its experiment.
+# (BVHLAB_WITH_EMBREE=OFF) the experiments that trace Embree beside bvhlab are not built, and
+# bin/bvhlab_build.json says why, for the runner to skip them.
 file(GLOB EXPERIMENT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 set(skipped "")
 foreach(source ${EXPERIMENT_SOURCES})
   get_filename_component(name ${source} NAME_WE)
-  if(name STREQUAL "embree" AND NOT BVHLAB_WITH_EMBREE)
+  set(with_embree_only embree secondary)
+  if(name IN_LIST with_embree_only AND NOT BVHLAB_WITH_EMBREE)
     string(APPEND skipped "\"bench_${name}\": \"Embree was not built (configured with -DBVHLAB_WITH_EMBREE=OFF)\"")
     continue()
   endif()
@@ -15,9 +16,11 @@ foreach(source ${EXPERIMENT_SOURCES})
   bvhlab_own_target(bench_${name})
   set(last_experiment bench_${name})
 endforeach()
-if(TARGET bench_embree)
-  target_link_libraries(bench_embree PRIVATE bvhlab_embree)
-endif()
+foreach(target bench_embree bench_secondary)
+  if(TARGET ${target})
+    target_link_libraries(${target} PRIVATE bvhlab_embree)
+  endif()
+endforeach()
 if(BVHLAB_WITH_EMBREE)
   set(with_embree true)
 else()

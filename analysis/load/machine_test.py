@@ -16,7 +16,8 @@ def test_quick_fixture_loads_every_experiment():
     res = load_machine(RESULTS, "vm", "quick", EXPERIMENTS)
     assert set(res.files) == {"homework_table", "insertion_cutoff", "partition_vs_sort",
                               "power_of_two", "split_axis", "slab_test", "traversal",
-                              "embree", "modern_trees", "threads", "scene_families"}
+                              "embree", "modern_trees", "threads", "scene_families",
+                              "secondary"}
     assert res.context["bvhlab_experiment"] == "homework_table"
     assert res.registries("traversal").traversals[:4] == ("ordered_axis", "ordered_entry", "stack",
                                                          "recursive")

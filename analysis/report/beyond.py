@@ -1,5 +1,5 @@
 """Section 3's experiments beyond the homework: Embree alongside, today's trees, every core,
-scene families and break-even. Each a figure, a table of medians with 95% intervals and a
+secondary rays, scene families and break-even. Each a figure, a table of medians with 95% intervals and a
 generated verdict (and, where the project set speed goals, a checklist of them met or missed)."""
 from __future__ import annotations
 
@@ -9,6 +9,7 @@ from analysis.claims.claim import Claim
 from analysis.figures import break_even as fig_break_even
 from analysis.figures import embree as fig_embree
 from analysis.figures import modern_trees as fig_modern_trees
+from analysis.figures import secondary as fig_secondary
 from analysis.figures import threads as fig_threads
 from analysis.report.inputs import Inputs
 from analysis.report.part import Part
@@ -16,6 +17,7 @@ from analysis.stats import goals
 from analysis.tables import break_even as table_break_even
 from analysis.tables import embree as table_embree
 from analysis.tables import modern_trees as table_modern_trees
+from analysis.tables import secondary as table_secondary
 from analysis.tables import threads as table_threads
 
 
@@ -67,6 +69,27 @@ def threads(inp: Inputs, claims: dict[str, Claim], part: Part) -> list[str]:
             "**Speed goal**:", "", goals.checklist(table_threads.goals_of(t))]
 
 
+def secondary(inp: Inputs, claims: dict[str, Claim], part: Part) -> list[str]:
+    t = table_secondary.table(inp.ours.frame("secondary"))
+    return ["What a renderer traces after the image: from each pixel whose primary ray hit a "
+            "sphere, in row-major pixel order, spp diffuse rays (`trace/diffuse.h`): from the "
+            "hit point moved 1e-3 min(r, 0.25/cbrt(N)) along the outward normal, "
+            "cosine-weighted about it (Malley's method in the basis of Duff et al. 2017), the "
+            "two uniforms of each ray from one SplitMix64 seeded 777. The rays are made from the "
+            "reference image before any clock starts and are the same array for every "
+            "structure; each is traced for the nearest hit and for occlusion (stopping at the "
+            "first hit). Embree's lines are hinted incoherent. Every answer is checked first "
+            "against the homework tree's recursive traversal: bvhlab's bit for bit, Embree's on "
+            "at least 99.9% of the rays (agreement: the share that match, t within 1e-4 "
+            "relative). *Packets of the sorted batch* reorder the rays by direction octant and "
+            "the Morton code of their origin before 4x4 packets take them (the sort is timed). "
+            "Bold: bvhlab's fastest at that N, query and thread count.", "",
+            *_show(part, table_secondary, fig_secondary, t,
+                   "Secondary rays against Embree"), "",
+            "**Speed goals on secondary rays**:", "",
+            goals.checklist(table_secondary.goals_of(t))]
+
+
 def _same_traversal(frame, families: tuple[str, ...], part: Part) -> list[str]:
     tables = [table_break_even.table(frame, families, traversal=t)
               for t in table_break_even.same_traversals(frame)]
@@ -105,5 +128,6 @@ SECTIONS = [
     ("Embree alongside", "embree", embree),
     ("Today's trees", "modern_trees", modern_trees),
     ("Every core", "threads", threads),
+    ("Secondary rays", "secondary", secondary),
     ("Scene families and break-even", "scene_families", break_even),
 ]

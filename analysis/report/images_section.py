@@ -13,6 +13,10 @@ IMAGE_KINDS = (
     ("render", re.compile(r"^render-(\d+)\.png$"), "Renders"),
     ("hierarchy", re.compile(r"^hierarchy-(\d+)\.png$"), "Images of the hierarchy"),
     ("heatmap", re.compile(r"^heatmap-(?:(.+)-)?(\d+)\.png$"), "Heatmaps of box tests per pixel"),
+    ("ao", re.compile(r"^ao-(.+)-(\d+)\.png$"),
+     "Ambient occlusion: the share of 16 diffuse rays a hit pixel that nothing occludes"),
+    ("secondary_heatmap", re.compile(r"^secondary-heatmap-(.+)-(\d+)\.png$"),
+     "Box tests per diffuse ray (4 a hit pixel, each pixel's mean; 8-wide BVH)"),
 )
 
 

@@ -66,7 +66,7 @@ def test_every_section_is_there(made):
 def test_every_figure_is_a_png(made):
     links = re.findall(r"!\[[^\]]*\]\(([^)]+)\)", made["md"])
     figures = [l for l in links if l.startswith("figures/")]
-    assert len(figures) == 16
+    assert len(figures) == 17
     for name in ("embree", "modern_trees", "threads", "break_even"):
         assert f"figures/{name}.png" in figures
     for link in links:
@@ -84,7 +84,7 @@ def test_html_is_self_contained(made):
     html = made["html"]
     assert html.startswith("<!DOCTYPE html>")
     assert 'src="figures/' not in html and 'src="../' not in html
-    assert html.count('src="data:image/png;base64,') == 16 + len(IMAGES)
+    assert html.count('src="data:image/png;base64,') == 17 + len(IMAGES)
     assert "<table>" in html
 
 
@@ -203,7 +203,7 @@ def test_absent_experiments_are_not_run(made, tmp_path, capsys):
     results = tmp_path / "results"
     shutil.copytree(made["results"], results)
     for name in ("slab_test.json", "traversal.json", "process_times.json", "embree.json",
-                 "modern_trees.json", "threads.json", "scene_families.json"):
+                 "modern_trees.json", "threads.json", "secondary.json", "scene_families.json"):
         (results / "vm" / "quick" / name).unlink()
     (results / "vm" / "tuned.json").unlink()
     out = tmp_path / "out"
@@ -211,7 +211,7 @@ def test_absent_experiments_are_not_run(made, tmp_path, capsys):
     md = (out / "report.md").read_text()
     assert f"Not run: {results / 'vm' / 'quick' / 'slab_test.json'} is absent." in md
     assert f"Not run: {results / 'vm' / 'quick' / 'traversal.json'} is absent." in md
-    for name in ("embree", "modern_trees", "threads", "scene_families"):
+    for name in ("embree", "modern_trees", "threads", "secondary", "scene_families"):
         assert f"Not run: {results / 'vm' / 'quick' / name}.json is absent." in md
     assert "**Tuned breakpoint**: not run" in md
     assert md.count("**not tested yet**") == 6  # d, e, f, i, k, l
@@ -223,10 +223,14 @@ def test_sections_beyond_the_homework_follow_the_fixture(made):
     embree = md.split("### 3.8 Embree alongside")[1].split("### 3.9")[0]
     assert "**not measured**" in embree and "at the largest N measured (100,000)" in embree
     threads = md.split("### 3.10 Every core")[1].split("### 3.11")[0]
+    secondary = md.split("### 3.11 Secondary rays")[1].split("### 3.12")[0]
+    # Embree's goals need N = 10^6 and 10^7; the quick run measures the thread goals only.
+    assert secondary.count("- [") == 6 and secondary.count("**not measured**") == 4
+    assert "occlusion: bvhlab's fastest >= 1.8x on 2 threads" in secondary
     # One goal line per configuration: the homework build, its recursive trace, the packets'.
     assert threads.count("- [") == 3 and "build speedup >= 1.8x on 2 cores (homework" in threads
     assert "trace speedup >= 1.8x on 2 cores (sah_binned / packet16_avx512" in threads
-    scenes = md.split("### 3.11 Scene families and break-even")[1].split("## 4.")[0]
+    scenes = md.split("### 3.12 Scene families and break-even")[1].split("## 4.")[0]
     assert "ground: lbvh never" in scenes and "sah_binned at k >= 2.9 spp" in scenes
     assert "against homework_bvh" in scenes
     assert (made["out"] / "tables" / "break_even_same_traversal.md").is_file()

@@ -141,6 +141,19 @@ void time_trace(benchmark::State& state, const TreeView& tree, const Traversal& 
                                        benchmark::Counter::kIsIterationInvariantRate};
 }
 
+void time_rays(benchmark::State& state, const TreeView& tree, const Traversal& traversal,
+               std::span<const Ray> rays, Query query, int threads) {
+  std::vector<Hit> hits(rays.size());
+  for (auto _ : state) {
+    traversal.trace(tree, rays, query, hits, threads);
+    benchmark::DoNotOptimize(hits.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["rays"] = double(rays.size());
+  state.counters["rays_per_second"] = {state.counters["rays"],
+                                       benchmark::Counter::kIsIterationInvariantRate};
+}
+
 TreeCounters tree_counters(const Prepared& prepared, const Traversal& traversal,
                            const Camera& camera) {
   FrameCost cost;

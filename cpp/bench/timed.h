@@ -5,6 +5,7 @@
 
 #include <initializer_list>
 #include <memory>
+#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -46,6 +47,11 @@ void time_trace(benchmark::State& state, const TreeView& tree, const Traversal& 
                 int threads = 1);
 void time_trace(benchmark::State& state, const TreeView& tree, const Traversal& traversal,
                 const Camera& camera, int threads = 1);
+
+/* Times answering `rays` (made beforehand) through the traversal, on `threads` threads, the
+   answers kept from the optimiser; counters rays and rays_per_second. */
+void time_rays(benchmark::State& state, const TreeView& tree, const Traversal& traversal,
+               std::span<const Ray> rays, Query query, int threads = 1);
 
 /* The tree's shape and its cost per ray over the camera's image, as benchmark counters
    (measured once, untimed). */

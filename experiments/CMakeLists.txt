@@ -3,12 +3,12 @@
 # (BVHLAB_WITH_EMBREE=OFF) the experiments that trace Embree beside bvhlab are not built, and
 # bin/bvhlab_build.json says why, for the runner to skip them.
 file(GLOB EXPERIMENT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+set(with_embree_only embree secondary)
 set(skipped "")
 foreach(source ${EXPERIMENT_SOURCES})
   get_filename_component(name ${source} NAME_WE)
-  set(with_embree_only embree secondary)
   if(name IN_LIST with_embree_only AND NOT BVHLAB_WITH_EMBREE)
-    string(APPEND skipped "\"bench_${name}\": \"Embree was not built (configured with -DBVHLAB_WITH_EMBREE=OFF)\"")
+    list(APPEND skipped "\"bench_${name}\": \"Embree was not built (configured with -DBVHLAB_WITH_EMBREE=OFF)\"")
     continue()
   endif()
   add_executable(bench_${name} ${source})
@@ -16,7 +16,8 @@ foreach(source ${EXPERIMENT_SOURCES})
   bvhlab_own_target(bench_${name})
   set(last_experiment bench_${name})
 endforeach()
-foreach(target bench_embree bench_secondary)
+foreach(name ${with_embree_only})
+  set(target bench_${name})
   if(TARGET ${target})
     target_link_libraries(${target} PRIVATE bvhlab_embree)
   endif()
@@ -26,8 +27,9 @@ if(BVHLAB_WITH_EMBREE)
 else()
   set(with_embree false)
 endif()
+list(JOIN skipped ", " skipped_entries)
 file(WRITE ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/bvhlab_build.json
-  "{\"with_embree\": ${with_embree}, \"skipped_binaries\": {${skipped}}}\n")
+  "{\"with_embree\": ${with_embree}, \"skipped_binaries\": {${skipped_entries}}}\n")
 
 # The flags the results record are the flags the compiler got.
 add_test(NAME recorded_compiler_flags

@@ -76,7 +76,7 @@ def is_stale(exp: Experiment, path: Path, bin_dir: Path, results: Path) -> bool:
 
 def skipped_binaries(bin_dir: Path) -> dict[str, str]:
     """Binaries this build left out on purpose, and why (bin/bvhlab_build.json, written by CMake:
-    bench_embree without Embree)."""
+    bench_embree and bench_secondary without Embree)."""
     if not bin_dir.is_dir():
         raise ExperimentError(f"{bin_dir}: no such folder of binaries (run make build)")
     try:

@@ -2,13 +2,14 @@
 // spp diffuse rays (trace/diffuse.h: seeded, cosine-weighted about the normal), made once from
 // the reference image before any clock starts, the very same array for every structure. Each
 // is traced for the nearest hit and for occlusion (any hit) by the homework tree (its recursive
-// traversal, one ray at a time), the binned-SAH BVH (4x4 packets, packets of the batch sorted
-// for coherence), its 8-wide collapse (single rays, SIMD node and leaf tests) and
+// traversal, one ray at a time), the binned-SAH BVH (16 consecutive rays a packet, and packets of
+// the batch sorted for coherence), its 8-wide collapse (single rays, SIMD node and leaf tests) and
 // Intel Embree 3 (rtcIntersect1 / rtcOccluded1 and the 16-ray rtcIntersect16 / rtcOccluded16,
 // hinted incoherent), on each thread count. Every answer is checked first against the homework
 // tree's recursive traversal (itself checked against double-precision brute force by the tests):
-// bvhlab's bit for bit, nearest sphere and t; Embree's on at least 99.9% of the rays (t within
-// 1e-4 relative), the rest grazing as for primary rays.
+// bvhlab's nearest hits bit for bit (sphere and t) and its occlusion flags all alike; Embree's on
+// at least 99.9% of the rays (t within 1e-4, relative above t = 1), the rest grazing as for
+// primary rays.
 
 #include <cmath>
 #include <cstdio>

@@ -78,12 +78,17 @@ def secondary(inp: Inputs, claims: dict[str, Claim], part: Part) -> list[str]:
             "two uniforms of each ray from one SplitMix64 seeded 777. The rays are made from the "
             "reference image before any clock starts and are the same array for every "
             "structure; each is traced for the nearest hit and for occlusion (stopping at the "
-            "first hit). Embree's lines are hinted incoherent. Every answer is checked first "
-            "against the homework tree's recursive traversal: bvhlab's bit for bit, Embree's on "
-            "at least 99.9% of the rays (agreement: the share that match, t within 1e-4 "
-            "relative). *Packets of the sorted batch* reorder the rays by direction octant and "
-            "the Morton code of their origin before 4x4 packets take them (the sort is timed). "
-            "Bold: bvhlab's fastest at that N, query and thread count.", "",
+            "first hit). Every answer is checked first against the homework tree's recursive "
+            "traversal: bvhlab's nearest hits bit for bit (sphere and t) and its occlusion flags "
+            "all alike; Embree's on at least 99.9% of the rays (agreement: the share that match, "
+            "t within 1e-4, relative above t = 1). Embree's lines are hinted incoherent and named "
+            "by their nearest-hit entry points: for occlusion they call `rtcOccluded1` and "
+            "`rtcOccluded16`. Packets take 16 consecutive rays of the batch; *sorted* packets "
+            "first reorder the batch by direction octant and the Morton code of the origin, in "
+            "pieces of 2^16 rays (the sort is timed). Bold: bvhlab's fastest at that N, query "
+            "and thread count. bvhlab's fastest and Embree's are each picked by their medians "
+            "from the same measurements their ratio comes from, which flatters the pick a "
+            "little; a goal counts only when `make replicate` agrees.", "",
             *_show(part, table_secondary, fig_secondary, t,
                    "Secondary rays against Embree"), "",
             "**Speed goals on secondary rays**:", "",

@@ -226,7 +226,7 @@ def test_sections_beyond_the_homework_follow_the_fixture(made):
     secondary = md.split("### 3.11 Secondary rays")[1].split("### 3.12")[0]
     # Embree's goals need N = 10^6 and 10^7; the quick run measures the thread goals only.
     assert secondary.count("- [") == 6 and secondary.count("**not measured**") == 4
-    assert "occlusion: bvhlab's fastest >= 1.8x on 2 threads" in secondary
+    assert "occlusion: bvhlab's fastest on one thread >= 1.8x on 2 threads" in secondary
     # One goal line per configuration: the homework build, its recursive trace, the packets'.
     assert threads.count("- [") == 3 and "build speedup >= 1.8x on 2 cores (homework" in threads
     assert "trace speedup >= 1.8x on 2 cores (sah_binned / packet16_avx512" in threads

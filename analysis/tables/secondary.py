@@ -108,7 +108,7 @@ def goals_of(t: pd.DataFrame) -> list[goals.Goal]:
             out.append(goals.check(text, stats.Estimate(r.ratio, r.ratio_lo, r.ratio_hi),
                                    GOAL_EMBREE, note=f"({r.config} against {r.embree})"))
     for query, words in QUERIES.items():
-        text = f"{words}: bvhlab's fastest >= {GOAL_THREADS}x on 2 threads"
+        text = f"{words}: bvhlab's fastest on one thread >= {GOAL_THREADS}x on 2 threads"
         sub = t[(t["query"] == query) & (t["threads"] == 2)]
         row = sub.iloc[0:0]
         if len(sub):

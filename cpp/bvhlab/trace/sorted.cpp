@@ -21,9 +21,9 @@ constexpr int kDigitBits = 11;             // three passes cover the key
 constexpr int kPasses = (kKeyBits + kDigitBits - 1) / kDigitBits;
 /* Rays sorted together: a piece is sorted on its own, over its own bounds, so that the threads
    can share the sort; fixed, so that the order, and any-hit's choice of sphere with it, do not
-   depend on the thread count. A quarter of a million rays: a sixth of a 512x512 image's at 4
-   rays a pixel. */
-constexpr std::size_t kPiece = std::size_t{1} << 18;
+   depend on the thread count. 2^16 rays: a sixteenth of a 512x512 image's at 4 rays a pixel,
+   so both threads have pieces to sort. */
+constexpr std::size_t kPiece = std::size_t{1} << 16;
 static_assert(kPiece <= std::size_t{1} << kIndexBits);
 
 /* Bits 0-9 of v spread to every third bit (bit i to bit 3i). */
@@ -88,10 +88,10 @@ uint64_t coherence_key(const Ray& ray, Vec3 lo, Vec3 scale) {
   return octant << (3 * kCellBits) | morton;
 }
 
-std::vector<std::size_t> coherent_order(std::span<const Ray> rays, int threads) {
+Buffer<std::size_t> coherent_order(std::span<const Ray> rays, int threads) {
   const std::size_t n = rays.size();
   const std::size_t pieces = (n + kPiece - 1) / kPiece;
-  std::vector<std::size_t> order(n);
+  Buffer<std::size_t> order(n);
   parallel_for_each(pieces, threads, [&](std::size_t p) {
     const std::size_t first = p * kPiece, end = std::min(n, first + kPiece);
     const Buffer<uint64_t> keys = sorted_keys(rays.subspan(first, end - first));
@@ -104,7 +104,7 @@ std::vector<std::size_t> coherent_order(std::span<const Ray> rays, int threads) 
 
 void trace_sorted(TraceBatchFn trace, const TreeView& tree, std::span<const Ray> rays, Query query,
                   std::span<Hit> hits, int threads) {
-  const std::vector<std::size_t> order = coherent_order(rays, threads);
+  const Buffer<std::size_t> order = coherent_order(rays, threads);
   Buffer<Ray> sorted(rays.size());
   Buffer<Hit> sorted_hits(rays.size());
   parallel_for(rays.size(), threads, [&](std::size_t i) { sorted[i] = rays[order[i]]; });
@@ -114,7 +114,7 @@ void trace_sorted(TraceBatchFn trace, const TreeView& tree, std::span<const Ray>
 
 void count_sorted(CountBatchFn count, const TreeView& tree, std::span<const Ray> rays, Query query,
                   std::span<Hit> hits, std::span<TraversalStats> stats, int threads) {
-  const std::vector<std::size_t> order = coherent_order(rays, threads);
+  const Buffer<std::size_t> order = coherent_order(rays, threads);
   Buffer<Ray> sorted(rays.size());
   Buffer<Hit> sorted_hits(rays.size());
   Buffer<TraversalStats> sorted_stats(rays.size());

@@ -2,20 +2,23 @@
 // A stream method for incoherent rays: the batch is put in an order that makes neighbours alike
 // before a packet traversal takes it 16 consecutive rays at a time, and the hits are put back.
 // The order is that of a key, the direction's octant (its three signs) above the Morton code of
-// the origin quantised to 2^10 cells an axis of the batch's origin bounds: rays that leave one
-// region of the scene into one octant then share a packet, as in the ray sorting of Aila & Karras
+// the origin quantised to 2^10 cells an axis of the origin bounds (of a fixed-size piece): rays
+// that leave one region of the scene into one octant then share a packet, as in the ray sorting of
+// Aila & Karras
 // ("Architecture Considerations for Tracing Incoherent Rays", HPG 2010) and Garanzha & Loop
 // ("Fast Ray Sorting and Breadth-First Packet Traversal for GPU Ray Tracing", EG 2010), here on
 // a CPU's 16-ray packets. The sort is an LSD radix sort, and it is part of the timed trace.
-// No answer changes: every packet traversal answers each lane as the single-ray traversal does.
+// No nearest hit changes, nor any occlusion flag: a packet traversal answers each lane's nearest
+// hit as the single-ray traversal does. Which sphere an any-hit answer names may change, as it
+// depends on the packet's other lanes.
 
 #include <cstddef>
 #include <cstdint>
 #include <span>
-#include <vector>
 
 #include "bvhlab/geom/ray.h"
 #include "bvhlab/trace/batch_fn.h"
+#include "bvhlab/util/buffer.h"
 
 namespace bvhlab {
 
@@ -27,7 +30,7 @@ uint64_t coherence_key(const Ray& ray, Vec3 lo, Vec3 scale);
 /* A permutation of [0, rays.size()): the batch cut in contiguous pieces of a fixed size, each in
    ascending coherence_key order over its own origin bounds, ties in index order; the pieces are
    shared among `threads` threads, and the order does not depend on their count. */
-std::vector<std::size_t> coherent_order(std::span<const Ray> rays, int threads = 1);
+Buffer<std::size_t> coherent_order(std::span<const Ray> rays, int threads = 1);
 
 /* A packet traversal's batch functions (batch_fn.h) run on the batch reordered by
    coherent_order, with each answer put back at its ray; sorted_trace and sorted_count are them as

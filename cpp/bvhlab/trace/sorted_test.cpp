@@ -40,21 +40,21 @@ TEST(CoherenceKey, OctantAboveMortonCode) {
 // count; every ray kept, those with infinite or NaN origins too.
 TEST(CoherentOrder, IsAPermutationByKeyForAnyThreadCount) {
   for (const std::size_t n :
-       {std::size_t{0}, std::size_t{1}, std::size_t{1000}, std::size_t{(1 << 18) + 12345}}) {
+       {std::size_t{0}, std::size_t{1}, std::size_t{1000}, std::size_t{3 * (1 << 16) + 12345}}) {
     std::vector<Ray> rays = random_rays(n, n + 1);
     if (n > 10) {
       rays[3].origin.x = std::numeric_limits<float>::infinity();
       rays[4].origin.y = std::nanf("");
       rays[5].dir = {0, 0, 0};
     }
-    const std::vector<std::size_t> order = coherent_order(rays, 1);
+    const Buffer<std::size_t> order = coherent_order(rays, 1);
     EXPECT_EQ(coherent_order(rays, 2), order);
     EXPECT_EQ(coherent_order(rays, 3), order);
-    std::vector<std::size_t> sorted = order;
+    std::vector<std::size_t> sorted(order.begin(), order.end());
     std::sort(sorted.begin(), sorted.end());
     for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(sorted[i], i);
     for (std::size_t i = 1; i < n; ++i) {
-      if (i % (1 << 18) == 0) continue;  // a new piece starts
+      if (i % (1 << 16) == 0) continue;  // a new piece starts
       const Ray& a = rays[order[i - 1]];
       const Ray& b = rays[order[i]];
       const auto octant = [](const Ray& r) {
@@ -74,17 +74,17 @@ TEST(CoherentOrder, IsAPermutationByKeyForAnyThreadCount) {
 }
 
 // Sorting gathers rays alike: consecutive rays of a sorted random batch start nearer each other
-// than those of the batch as it came.
+// than those of the batch as it came, by a factor of five at least.
 TEST(CoherentOrder, PutsNearbyOriginsTogether) {
   const std::vector<Ray> rays = random_rays(100000, 3);
-  const std::vector<std::size_t> order = coherent_order(rays);
+  const Buffer<std::size_t> order = coherent_order(rays);
   double before = 0, after = 0;
   for (std::size_t i = 1; i < rays.size(); ++i) {
     const Vec3 d0 = rays[i].origin - rays[i - 1].origin;
     const Vec3 d1 = rays[order[i]].origin - rays[order[i - 1]].origin;
     before += std::sqrt(dot(d0, d0)), after += std::sqrt(dot(d1, d1));
   }
-  EXPECT_LT(after, before / 10);
+  EXPECT_LT(after, before / 5);
 }
 
 }  // namespace

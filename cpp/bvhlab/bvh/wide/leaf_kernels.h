@@ -12,6 +12,7 @@
 
 #include <immintrin.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <span>
@@ -55,11 +56,16 @@ struct SphereLanes16 {
      are zero and no memory past the n-th sphere is read. */
   BVHLAB_AVX512 static void load(const Sphere* s, uint32_t n, __m512& x, __m512& y, __m512& z,
                                  __m512& r) {
+    static_assert(sizeof(Sphere) == 4 * sizeof(float) && offsetof(Sphere, radius) == 12,
+                  "a sphere is x, y, z and r, packed");
     const float* f = &s->center.x;
     __m512 v[4];
     for (uint32_t k = 0; k < 4; ++k) {
       const uint32_t in_block = n > 4 * k ? (n - 4 * k < 4 ? n - 4 * k : 4) : 0;
-      v[k] = _mm512_maskz_loadu_ps(__mmask16((1u << (4 * in_block)) - 1), f + 16 * k);
+      // A block past the n-th sphere is not addressed at all, not even masked.
+      v[k] = in_block == 0
+                 ? _mm512_setzero_ps()
+                 : _mm512_maskz_loadu_ps(__mmask16((1u << (4 * in_block)) - 1), f + 16 * k);
     }
     // Two rounds of two-source permutes: (x, y) and (z, r) of spheres 0-7 and of 8-15, then
     // each row's two halves together.
@@ -120,6 +126,7 @@ struct SphereLanes16 {
                                  const Ray& ray, Hit& best, Stats& stats) {
     for (uint32_t block = first; block < first + count; block += 16) {
       const uint32_t n = first + count - block < 16 ? first + count - block : 16;
+      // Every lane is a sphere test; a loop, as NoStats's counters only take ++.
       for (uint32_t i = 0; i < n; ++i) ++stats.sphere_tests;
       __m512 t;
       const __mmask16 hit = hits(&spheres[block], n, ray, best.t, t);
@@ -127,8 +134,9 @@ struct SphereLanes16 {
       alignas(64) float ts[16];
       _mm512_store_ps(ts, t);
       if constexpr (query == Query::any) {
-        const uint32_t lane = uint32_t(__builtin_ctz(hit));
-        best = {ts[lane], prim_ids[block + lane], block + lane};
+        const uint32_t i = block + uint32_t(__builtin_ctz(hit));
+        const Hit h{ts[i - block], prim_ids[i], i};
+        if (h.improves_on(best)) best = h;
         return true;
       }
       for (unsigned m = hit; m != 0; m &= m - 1) {  // rarely more than one

@@ -86,7 +86,10 @@ def secondary(inp: Inputs, claims: dict[str, Claim], part: Part) -> list[str]:
             "`rtcOccluded16`. Packets take 16 consecutive rays of the batch; *sorted* packets "
             "first reorder the batch by direction octant and the Morton code of the origin, in "
             "pieces of 2^16 rays (the sort is timed). Bold: bvhlab's fastest at that N, query "
-            "and thread count. bvhlab's fastest and Embree's are each picked by their medians "
+            f"and thread count. {table_secondary.ABOVE_CORES}: a speedup whose whole interval is "
+            "above the thread count, more than the cores can give: the host's speed differed "
+            "between that line's one- and two-thread repetitions, and the figure says nothing. "
+            "bvhlab's fastest and Embree's are each picked by their medians "
             "from the same measurements their ratio comes from, which flatters the pick a "
             "little; a goal counts only when `make replicate` agrees.", "",
             *_show(part, table_secondary, fig_secondary, t,

@@ -16,6 +16,7 @@ from analysis.report.inputs import Inputs
 from analysis.report.part import Part
 from analysis.stats import goals
 from analysis.tables import embree as table_embree
+from analysis.tables import secondary as table_secondary
 from analysis.tables import threads as table_threads
 from analysis.util import fmt
 
@@ -108,6 +109,8 @@ def speed_goals(res: MachineResults) -> list[goals.Goal]:
         out += table_embree.goals_of(table_embree.table(e, res.frame("modern_trees")))
     if (t := res.frame("threads")) is not None:
         out += table_threads.goals_of(table_threads.table(t))
+    if (r := res.frame("secondary")) is not None:
+        out += table_secondary.goals_of(table_secondary.table(r))
     return out
 
 

@@ -72,6 +72,16 @@ def table(df: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+ABOVE_CORES = "‡"
+
+
+def _speedup_text(r) -> str:
+    """× 1 thread, marked where its whole interval is above the thread count: more than the
+    cores can give, so the host's speed changed between the two, and the figure says nothing."""
+    text = fmt.ratio_ci(r.speedup, r.speedup_lo, r.speedup_hi)
+    return f"{text} {ABOVE_CORES}" if r.speedup_lo > r.threads else text
+
+
 def markdown(t: pd.DataFrame) -> str:
     header = ["N", "spp", "query", "threads", "configuration", "median [95% CI]", "Mrays/s",
               "÷ Embree's fastest [95% CI]", "× 1 thread [95% CI]", "box tests a ray",
@@ -83,8 +93,7 @@ def markdown(t: pd.DataFrame) -> str:
                      ("**" + r.config + "**") if r.fastest else r.config,
                      fmt.seconds_ci(r.median, r.lo, r.hi), f"{r.mrays:.2f}",
                      "1 (baseline)" if is_base else fmt.ratio_ci(r.ratio, r.ratio_lo, r.ratio_hi),
-                     "" if r.threads == 1 else fmt.ratio_ci(r.speedup, r.speedup_lo,
-                                                            r.speedup_hi),
+                     "" if r.threads == 1 else _speedup_text(r),
                      "" if math.isnan(r.box_tests) else f"{r.box_tests:.1f}",
                      fmt.percent(r.agreement)])
     return fmt.markdown_table(header, rows, align="rrllllrrrrr")

@@ -91,3 +91,13 @@ def test_goals_are_judged_on_the_whole_interval():
     assert [g.status for g in got] == [goals.MET, goals.MISSED, goals.UNDECIDED, goals.MET,
                                        goals.MET, goals.UNDECIDED]
     assert "(a, N = 10,000,000, spp 4)" in got[4].text
+
+
+def test_a_speedup_above_the_thread_count_is_marked():
+    rows = [dict(_row(10, "closest", 2, "a", (1.0, 1.0, 1.0), speedup=(2.1, 2.05, 2.2)),
+                 mrays=1.0, median=0.1, lo=0.1, hi=0.1, agreement=1.0, box_tests=math.nan),
+            dict(_row(10, "closest", 2, "b", (1.0, 1.0, 1.0), speedup=(1.9, 1.8, 2.1)),
+                 mrays=1.0, median=0.1, lo=0.1, hi=0.1, agreement=1.0, box_tests=math.nan)]
+    text = table_secondary.markdown(pd.DataFrame(rows)).splitlines()
+    assert text[2].count(table_secondary.ABOVE_CORES) == 1
+    assert table_secondary.ABOVE_CORES not in text[3]

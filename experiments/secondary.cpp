@@ -23,6 +23,8 @@
 #include "bench/timed.h"
 #include "bvhlab/bvh/wide/wide_bvh.h"
 #include "bvhlab/trace/diffuse.h"
+#include "bvhlab/trace/frame_diff.h"
+#include "bvhlab/trace/trace.h"
 #include "cli/exit_code.h"
 #include "embree/embree_spheres.h"
 
@@ -30,7 +32,8 @@ namespace bvhlab::bench {
 namespace {
 
 constexpr double kEmbreeAgreement = 0.999;
-constexpr double kEmbreeT = 1e-4;
+// Embree's own sphere test rounds otherwise than bvhlab's: t within 1e-4, relative above t = 1.
+constexpr HitTolerance kEmbreeT{1e-4, 1e-4};
 
 /* The rays of one (n, spp) and the reference's answers to them. */
 struct Workload {
@@ -45,27 +48,22 @@ struct Structure {
   std::shared_ptr<const void> keep;
 };
 
-/* The share of rays whose answer matches the reference's: the sphere and t (within `t_tolerance`
-   relative) for the nearest hit, the flag for occlusion. */
+/* The share of rays whose answer matches the reference's: frame_diff.h's hits_agree for the
+   nearest hit, the flag for occlusion. */
 double agreement(std::span<const Hit> want, std::span<const Hit> got, Query query,
-                 double t_tolerance) {
+                 HitTolerance tolerance) {
   std::size_t same = 0;
-  for (std::size_t i = 0; i < want.size(); ++i) {
-    const bool w = want[i].prim != kNoHit, g = got[i].prim != kNoHit;
-    if (query == Query::any) {
-      same += w == g ? 1 : 0;
-    } else if (want[i].prim == got[i].prim) {
-      const double tw = want[i].t, tg = got[i].t;
-      same += !w || std::abs(tw - tg) <= t_tolerance * std::max(1.0, std::abs(tw)) ? 1 : 0;
-    }
-  }
+  for (std::size_t i = 0; i < want.size(); ++i)
+    same += query == Query::any ? (want[i].prim != kNoHit) == (got[i].prim != kNoHit)
+                                : hits_agree(want[i], got[i], tolerance);
   return want.empty() ? 1.0 : double(same) / double(want.size());
 }
 
 /* Exits with status 3 unless the line answers the workload as required (see the top). */
 double require_answers(const std::string& variant, const Workload& w, Query query,
                        std::span<const Hit> got, bool embree) {
-  const double share = agreement(w.answers[int(query)], got, query, embree ? kEmbreeT : 0.0);
+  const double share =
+      agreement(w.answers[int(query)], got, query, embree ? kEmbreeT : HitTolerance{});
   const double required = embree ? kEmbreeAgreement : 1.0;
   if (share >= required) return share;
   std::fprintf(stderr,
@@ -73,12 +71,6 @@ double require_answers(const std::string& variant, const Workload& w, Query quer
                "at least %.4f required: not timed\n",
                variant.c_str(), kQueryNames[int(query)], share, required);
   std::exit(int(cli::ExitCode::verification));
-}
-
-uint64_t answered(std::span<const Hit> hits) {
-  uint64_t n = 0;
-  for (const Hit& h : hits) n += h.prim != kNoHit ? 1 : 0;
-  return n;
 }
 
 void add_line(uint64_t n, uint64_t spp, const std::shared_ptr<const Workload>& w,
@@ -98,7 +90,7 @@ void add_line(uint64_t n, uint64_t spp, const std::shared_ptr<const Workload>& w
       for (const TraversalStats& st : stats) sum += st.box_tests;
       box_tests = double(sum) / double(w->rays.size());
     }
-    const double hits = double(answered(got));
+    const double hits = double(hit_pixels(got));
     for (const uint64_t threads : thread_counts) {
       if (t.tree == TreeKind::homework && threads > 1)
         continue;  // the homework's one ray at a time

@@ -5,7 +5,6 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
-from matplotlib.ticker import FuncFormatter
 
 from analysis.figures import style
 
@@ -25,12 +24,7 @@ def _panel(ax, t: pd.DataFrame, what: str) -> None:
         x = s["n"] * (1 + 0.04 * (i - len(configs) / 2))
         ax.errorbar(x, s["ratio"], yerr=err, marker=style.marker(i), color=style.colour(i),
                     linestyle="-" if not config.startswith("embree") else ":", label=config)
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    times = FuncFormatter(lambda v, _: f"{v:g}×")
-    ax.yaxis.set_major_formatter(times)
-    ax.yaxis.set_minor_formatter(times)
-    ax.set_xlabel("spheres N")
+    style.ratio_against_n(ax)
     ax.legend(fontsize=7)
 
 

@@ -6,7 +6,6 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
-from matplotlib.ticker import FuncFormatter
 
 from analysis.figures import style
 from analysis.tables.secondary import EMBREE, GOAL_EMBREE, GOAL_SPP, QUERIES
@@ -30,12 +29,7 @@ def _panel(ax, t: pd.DataFrame, query: str) -> None:
         x = s["n"] * (1 + 0.04 * (i - len(configs) / 2))
         ax.errorbar(x, s["ratio"], yerr=err, marker=style.marker(i), color=style.colour(i),
                     linestyle=":" if config.startswith(EMBREE) else "-", label=config)
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    times = FuncFormatter(lambda v, _: f"{v:g}×")
-    ax.yaxis.set_major_formatter(times)
-    ax.yaxis.set_minor_formatter(times)
-    ax.set_xlabel("spheres N")
+    style.ratio_against_n(ax)
     ax.set_title(f"{QUERIES[query]}, {spp} rays a hit pixel, one thread")
 
 

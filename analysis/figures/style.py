@@ -67,3 +67,14 @@ def label_log_minor(ax, axis: str = "y") -> None:
     target = ax.yaxis if axis == "y" else ax.xaxis
     target.set_minor_formatter(LogFormatter(labelOnlyBase=False, minor_thresholds=(2, 0.5)))
 
+
+
+def ratio_against_n(ax) -> None:
+    """Log N across, a log ratio up with its ticks as 0.8×, 1×, 2× (minor ones too)."""
+    from matplotlib.ticker import FuncFormatter
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    times = FuncFormatter(lambda v, _: f"{v:g}×")
+    ax.yaxis.set_major_formatter(times)
+    ax.yaxis.set_minor_formatter(times)
+    ax.set_xlabel("spheres N")

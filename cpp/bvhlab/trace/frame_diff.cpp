@@ -1,5 +1,6 @@
 #include "bvhlab/trace/frame_diff.h"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdio>
@@ -27,8 +28,9 @@ bool hits_agree(const Hit& expected, const Hit& got, HitTolerance tolerance) {
   if (expected.prim != got.prim) return false;
   if (expected.prim == kNoHit) return true;
   if (std::bit_cast<uint32_t>(expected.t) == std::bit_cast<uint32_t>(got.t)) return true;
-  return tolerance.t_relative > 0 && std::abs(double(got.t) - double(expected.t)) <=
-                                         tolerance.t_relative * std::abs(double(expected.t));
+  const double band =
+      std::max(tolerance.t_relative * std::abs(double(expected.t)), tolerance.t_absolute);
+  return band > 0 && std::abs(double(got.t) - double(expected.t)) <= band;
 }
 
 double FrameDiff::agreement() const {

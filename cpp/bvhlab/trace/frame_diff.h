@@ -16,7 +16,10 @@ namespace bvhlab {
    bit, which every bvhlab traversal promises (the same float arithmetic as the reference);
    another library's own sphere test rounds otherwise, so its t may be given a relative band. */
 struct HitTolerance {
-  double t_relative = 0; /* |got.t - expected.t| <= t_relative * |expected.t| */
+  /* |got.t - expected.t| <= max(t_relative * |expected.t|, t_absolute): the floor is for short
+     rays (secondary ones), whose t a relative band would hold to a few ulps. */
+  double t_relative = 0;
+  double t_absolute = 0;
 };
 
 /* The same sphere, or both a miss (whose t means nothing), with t within `tolerance`. The leaf

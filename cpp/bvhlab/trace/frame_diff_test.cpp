@@ -158,6 +158,15 @@ TEST(FrameDiff, ARelativeToleranceBoundsT) {
   EXPECT_EQ(diff_frames(f, g, {1.0}).differing, 1u);
 }
 
+TEST(FrameDiff, AnAbsoluteFloorWidensTheBandForSmallT) {
+  const Hit expected{0.01f, 3, 0};
+  const Hit got{0.01f + 5e-5f, 3, 0};
+  EXPECT_FALSE(hits_agree(expected, got, {1e-4}));
+  EXPECT_TRUE(hits_agree(expected, got, {1e-4, 1e-4}));
+  EXPECT_FALSE(hits_agree(expected, Hit{0.01f + 2e-4f, 3, 0}, {1e-4, 1e-4}));
+  EXPECT_FALSE(hits_agree(expected, Hit{0.01f, 4, 0}, {1e-4, 1e-4}));
+}
+
 TEST(FrameDiff, AnotherSizeComparesNoPixel) {
   const Frame f = traced();
   Frame g = f;

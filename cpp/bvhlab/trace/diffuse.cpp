@@ -29,26 +29,38 @@ Vec3 cosine_direction(Vec3 n, float u1, float u2) {
   return (lx * b1 + ly * b2) + lz * n;
 }
 
+float origin_offset(const Sphere& s, float scene_radius) {
+  const float coordinates =
+      std::max({std::abs(s.center.x), std::abs(s.center.y), std::abs(s.center.z)}) + s.radius;
+  return std::max(1e-3f * std::min(s.radius, scene_radius), std::ldexp(coordinates, -22));
+}
+
 std::vector<Ray> diffuse_rays(std::span<const Sphere> leaf_spheres, const Camera& camera,
-                              std::span<const Hit> image, int spp) {
+                              std::span<const Hit> image, int spp, int row_stride) {
   if (spp < 1) throw std::invalid_argument("diffuse rays: spp must be at least 1");
+  if (row_stride < 1) throw std::invalid_argument("diffuse rays: row_stride must be at least 1");
   if (image.size() != std::size_t(camera.width) * std::size_t(camera.height))
     throw std::invalid_argument("diffuse rays: the image does not match the camera");
   const float scene_radius = uniform_radius(leaf_spheres.size());
   std::vector<Ray> rays;
-  rays.reserve(hit_pixels(image) * std::size_t(spp));
+  rays.reserve(hit_pixels(image) * std::size_t(spp) / std::size_t(row_stride));
   SplitMix64 rng(kDiffuseSeed);
   for (int y = 0; y < camera.height; ++y) {
+    const bool kept = y % row_stride == 0;
     for (int x = 0; x < camera.width; ++x) {
       const Hit& h = image[std::size_t(y) * std::size_t(camera.width) + std::size_t(x)];
       if (h.prim == kNoHit) continue;
+      if (!kept) {
+        for (int k = 0; k < 2 * spp; ++k) rng.next_float();
+        continue;
+      }
       if (h.leaf >= leaf_spheres.size())
         throw std::logic_error("diffuse rays: a primary hit names no sphere of the tree");
       const Sphere& s = leaf_spheres[h.leaf];
       const Ray primary = camera.primary_ray(x, y);
       const Vec3 p = primary.origin + h.t * primary.dir;
       const Vec3 n = outward_normal(s, p);
-      const Vec3 origin = p + (1e-3f * std::min(s.radius, scene_radius)) * n;
+      const Vec3 origin = p + origin_offset(s, scene_radius) * n;
       for (int k = 0; k < spp; ++k) {
         const float u1 = rng.next_float();
         const float u2 = rng.next_float();

@@ -29,12 +29,22 @@ Vec3 outward_normal(const Sphere& s, Vec3 p);
    about the unit normal n. */
 Vec3 cosine_direction(Vec3 n, float u1, float u2);
 
+/* How far a ray leaves its sphere: e = 1e-3 min(r, 0.25 / cbrt(N)) (r the sphere's radius,
+   scene_radius 0.25 / cbrt(N)), but at least 2^-22 (max |centre coordinate| + r), a few float
+   spacings of the sphere test's o - c. Below that the origin is on or inside its sphere in
+   float, and the rays hit the sphere they leave, at t = 0 or just after, depending on whether
+   a traversal tests it at all: the ground sphere (r = 1000, e = 2.5e-6 at N = 10^6) is the case.
+   No sphere of the uniform scene up to N = 10^9 reaches the floor. */
+float origin_offset(const Sphere& s, float scene_radius);
+
 /* The diffuse rays of one image: `image` holds the primary hits row by row from the top (trace.h's
    Frame) of `camera`'s rays, each hit's sphere leaf_spheres[Hit::leaf] (the traversal's own
    order; every sphere of the scene is there, so N is its size). Ray origins are the hit point
-   moved e = 1e-3 min(r, 0.25 / cbrt(N)) along the normal (r the hit sphere's radius), with the
-   interval [0, inf). spp >= 1. */
+   moved origin_offset along the normal, with the interval [0, inf). spp >= 1. With row_stride > 1,
+   only the rays from rows y % row_stride == 0: the very rays the whole image has there (the
+   uniforms of the rows between are drawn and dropped), a systematic sample of a render too long to
+   time whole. */
 std::vector<Ray> diffuse_rays(std::span<const Sphere> leaf_spheres, const Camera& camera,
-                              std::span<const Hit> image, int spp);
+                              std::span<const Hit> image, int spp, int row_stride = 1);
 
 }  // namespace bvhlab

@@ -5,11 +5,14 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "bvhlab/scene/scene.h"
+#include "bvhlab/scene/scene_family.h"
 #include "bvhlab/testing/testing.h"
 #include "bvhlab/testing/trees.h"
 #include "bvhlab/trace/trace.h"
@@ -60,8 +63,8 @@ struct Image {
   test::EveryTree trees;
   Camera camera;
   Frame primary;
-  explicit Image(uint64_t n)
-      : scene(make_uniform_scene(n)),
+  explicit Image(uint64_t n, std::string_view family = "uniform")
+      : scene(make_scene(*find_scene_family(family), n)),
         trees(scene.spheres),
         primary(trace_frame(trees.view(TreeKind::bvh), camera, fastest_traversal(TreeKind::bvh))) {}
 };
@@ -89,22 +92,81 @@ TEST(DiffuseRays, SppRaysFromEachHitPixelInRowMajorOrderJustOutsideItsSphere) {
                std::invalid_argument);
 }
 
+TEST(DiffuseRays, ARowSampleIsTheWholeImagesRaysOfThoseRows) {
+  const Image im(1000);
+  const int spp = 3, stride = 5;
+  const std::vector<Ray> all = diffuse_rays(im.trees.bvh_spheres, im.camera, im.primary.hits, spp);
+  std::vector<Ray> want;
+  std::size_t k = 0;
+  for (std::size_t pixel = 0; pixel < im.primary.hits.size(); ++pixel) {
+    if (im.primary.hits[pixel].prim == kNoHit) continue;
+    const bool kept = (pixel / std::size_t(im.camera.width)) % stride == 0;
+    for (int j = 0; j < spp; ++j, ++k)
+      if (kept) want.push_back(all[k]);
+  }
+  const std::vector<Ray> got =
+      diffuse_rays(im.trees.bvh_spheres, im.camera, im.primary.hits, spp, stride);
+  ASSERT_EQ(got.size(), want.size());
+  ASSERT_GT(got.size(), 0u);
+  ASSERT_LT(got.size(), all.size());
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    ASSERT_EQ(std::memcmp(&got[i], &want[i], sizeof(Ray)), 0) << "ray " << i;
+  }
+  EXPECT_THROW(diffuse_rays(im.trees.bvh_spheres, im.camera, im.primary.hits, spp, 0),
+               std::invalid_argument);
+}
+
+TEST(DiffuseRays, TheOffsetIsTheIssuesButForASphereWhoseCoordinatesFloatCannotResolveIt) {
+  for (const uint64_t n : {1000ull, 1000000ull, 1000000000ull}) {
+    const float r = uniform_radius(n);
+    EXPECT_EQ(origin_offset({{0.99f, 0.5f, 0.999f}, r}, r), 1e-3f * r) << n;
+  }
+  const float r = uniform_radius(1000000);
+  EXPECT_EQ(origin_offset({{0.5f, 0.5f, 0.5f}, 8 * r}, r), 1e-3f * r);
+  const float ground = origin_offset({{0.5f, -1000.0f, 0.5f}, 1000.0f}, r);
+  EXPECT_EQ(ground, std::ldexp(2000.0f, -22));
+  // The sphere test's c = |o - c|^2 - r^2, about 2 r e from there, stands clear of r^2's spacing.
+  EXPECT_GT(2 * 1000.0f * ground, 4 * std::ldexp(1e6f, -23));
+}
+
+TEST(DiffuseRays, NoRayHitsTheSphereItLeavesNotEvenTheGround) {
+  for (const std::string_view family : {"uniform", "ground", "mixed_radii"}) {
+    const Image im(1000, family);
+    const std::vector<Ray> rays = diffuse_rays(im.trees.bvh_spheres, im.camera, im.primary.hits, 4);
+    std::size_t k = 0, from_ground = 0;
+    for (const Hit& h : im.primary.hits) {
+      if (h.prim == kNoHit) continue;
+      from_ground += h.prim == 0 ? 4 : 0;
+      for (int j = 0; j < 4; ++j, ++k) {
+        ASSERT_EQ(intersect(im.scene.spheres[h.prim], rays[k], rays[k].tmax),
+                  std::numeric_limits<float>::infinity())
+            << family << " ray " << k << " hits the sphere it leaves, " << h.prim;
+      }
+    }
+    if (family == "ground") {
+      EXPECT_GT(from_ground, 100000u);
+    }
+  }
+}
+
 TEST(DiffuseRays, FastestTraversalsAreTheFloatBruteForceBitForBit) {
-  const Image im(300);
-  const std::vector<Ray> all = diffuse_rays(im.trees.bvh_spheres, im.camera, im.primary.hits, 1);
-  std::vector<Ray> rays;
-  for (std::size_t i = 0; i < all.size(); i += 13) rays.push_back(all[i]);
-  const std::vector<test::Reference> refs = test::references(im.scene.spheres, rays);
-  for (const TreeKind kind : {TreeKind::homework, TreeKind::bvh, TreeKind::wide_bvh}) {
-    const Traversal& t = fastest_traversal(kind);
-    for (const Query q : kQueries) {
-      const std::vector<Hit> hits = test::trace_all(t, im.trees.view(kind), rays, q);
-      for (std::size_t i = 0; i < rays.size(); ++i) {
-        if (q == Query::closest) {
-          ASSERT_EQ(hits[i].prim, refs[i].fb.prim) << t.name << " ray " << i;
-          ASSERT_EQ(hits[i].t, refs[i].fb.t) << t.name << " ray " << i;
-        } else {
-          ASSERT_EQ(hits[i].prim != kNoHit, refs[i].fb.prim != kNoHit) << t.name << " ray " << i;
+  for (const std::string_view family : {"uniform", "ground"}) {
+    const Image im(300, family);
+    const std::vector<Ray> all = diffuse_rays(im.trees.bvh_spheres, im.camera, im.primary.hits, 1);
+    std::vector<Ray> rays;
+    for (std::size_t i = 0; i < all.size(); i += 13) rays.push_back(all[i]);
+    const std::vector<test::Reference> refs = test::references(im.scene.spheres, rays);
+    for (const TreeKind kind : {TreeKind::homework, TreeKind::bvh, TreeKind::wide_bvh}) {
+      const Traversal& t = fastest_traversal(kind);
+      for (const Query q : kQueries) {
+        const std::vector<Hit> hits = test::trace_all(t, im.trees.view(kind), rays, q);
+        for (std::size_t i = 0; i < rays.size(); ++i) {
+          if (q == Query::closest) {
+            ASSERT_EQ(hits[i].prim, refs[i].fb.prim) << family << " " << t.name << " ray " << i;
+            ASSERT_EQ(hits[i].t, refs[i].fb.t) << family << " " << t.name << " ray " << i;
+          } else {
+            ASSERT_EQ(hits[i].prim != kNoHit, refs[i].fb.prim != kNoHit) << t.name << " ray " << i;
+          }
         }
       }
     }

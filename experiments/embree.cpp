@@ -79,10 +79,10 @@ void register_all(ExperimentArgs& args) {
   const auto quality_words = args.words("qualities", {"medium", "high"});
   // Qualities after the first are timed only up to this N: Embree 3.13.5 builds spheres the same
   // way at every quality (the embree_sah counters show it), and a 10^7 build takes seconds.
-  const uint64_t others_up_to = args.integers("other_qualities_up_to", {UINT64_MAX})[0];
+  const uint64_t others_up_to = args.integer("other_qualities_up_to", UINT64_MAX);
   // Builds are timed only up to this N: the goals compare builds at 10^6, and single-thread
   // builds at 10^7 take seconds each (homework_table times the homework's there).
-  const uint64_t builds_up_to = args.integers("builds_up_to", {UINT64_MAX})[0];
+  const uint64_t builds_up_to = args.integer("builds_up_to", UINT64_MAX);
   const auto traversals = args.words("traversals", registered_traversals(TreeKind::homework));
   // Explicit BVHs (default configuration), each built and traced up to builds_up_to; above it
   // only the first is, for its trace (a sweep-SAH build at 10^7 takes a quarter of a minute).

@@ -124,7 +124,7 @@ void register_all(ExperimentArgs& args) {
   const auto leaves = args.integers("leaf", {16}, 1, BvhConfig::kMaxLeafSize);
   // The homework tree is timed only up to this N (it is everyone's reference at every N): a
   // ray at a time, its 10^7 nearest-hit trace takes seconds a repetition.
-  const uint64_t homework_max_spheres = args.integers("homework_max_spheres", {UINT64_MAX})[0];
+  const uint64_t homework_max_spheres = args.integer("homework_max_spheres", UINT64_MAX);
   // Single rays down the binary tree ("binary") trace at about half the packets' speed here.
   const auto bvh_lines = args.words("bvh_traversals", {"packet16", "sorted_packet16"});
   const auto wide_lines = args.words("wide_traversals", {"wide8"});

@@ -125,6 +125,14 @@ std::vector<uint64_t> ExperimentArgs::integers(const std::string& name,
   return out;
 }
 
+uint64_t ExperimentArgs::integer(const std::string& name, uint64_t fallback, uint64_t lo,
+                                 uint64_t hi) {
+  const std::vector<uint64_t> values = integers(name, {fallback}, lo, hi);
+  if (values.size() != 1)
+    usage_error("--" + name + " takes one whole number, not " + std::to_string(values.size()));
+  return values.front();
+}
+
 std::vector<std::string> ExperimentArgs::words(const std::string& name,
                                                std::vector<std::string> fallback) {
   const std::string& text = declare(name, "names (default " + joined(fallback) + ")");

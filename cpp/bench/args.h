@@ -23,6 +23,10 @@ class ExperimentArgs {
   /* The comma-separated whole numbers of --name, each in [lo, hi]; `fallback` if not given. */
   std::vector<uint64_t> integers(const std::string& name, std::vector<uint64_t> fallback,
                                  uint64_t lo = 1, uint64_t hi = UINT64_MAX);
+  /* The one whole number of --name, in [lo, hi]; `fallback` if not given. A list is a usage
+     error: the experiment would measure its first alone. */
+  uint64_t integer(const std::string& name, uint64_t fallback, uint64_t lo = 1,
+                   uint64_t hi = UINT64_MAX);
   /* The comma-separated words of --name; `fallback` if not given. */
   std::vector<std::string> words(const std::string& name, std::vector<std::string> fallback);
   /* With -h or --help, prints the help (every flag the calls above declared) and exits 0;

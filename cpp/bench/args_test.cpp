@@ -74,6 +74,13 @@ TEST(ExperimentArgsDeathTest, RefusesAMissingValueABadNumberAndARepeat) {
       testing::ExitedWithCode(2), "given twice");
 }
 
+TEST(ExperimentArgsDeathTest, OneNumberIsOneNumber) {
+  EXPECT_EQ(args_of({"--spp=64"}).integer("spp", 4), 64u);
+  EXPECT_EQ(args_of({}).integer("spp", 4), 4u);
+  EXPECT_EXIT(args_of({"--spp=4,64"}).integer("spp", 4), testing::ExitedWithCode(2),
+              "--spp takes one whole number, not 2");
+}
+
 TEST(ExperimentArgsDeathTest, RefusesAContextThatWouldStandInForTheRecordedOne) {
   EXPECT_EXIT(args_of({"--benchmark_context=bvhlab_args={}"}), testing::ExitedWithCode(2),
               "may not set bvhlab's own key bvhlab_args");

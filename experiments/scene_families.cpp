@@ -4,10 +4,17 @@
 // known to struggle), the homework tree (its fastest traversal) against SAH and LBVH trees traced
 // by 4x4 ray packets (bvhlab's fastest): the cold build of everything a trace needs, and the trace
 // of one image. The analysis turns the two into break-even: how many images (samples per pixel) pay
-// for the better build.
+// for the better build. And the render the homework calls "realistic": after the primary image,
+// spp diffuse rays from every hit pixel (trace/diffuse.h), their nearest hits by the same
+// traversals. A 64-spp render of the homework tree takes tens of seconds, so the rays timed are
+// those of every row_stride-th row (the very rays the whole render has there); the analysis
+// scales their time by the whole render's ray count. Every trace is checked first: the image
+// pixel by pixel, the diffuse rays' nearest hits bit for bit against the homework tree's
+// recursive traversal.
 
 #include <memory>
 
+#include "bench/diffuse_workload.h"
 #include "bench/harness.h"
 #include "bench/timed.h"
 #include "bvhlab/bvh/bvh.h"
@@ -27,8 +34,31 @@ std::string fields_name(std::string_view base, const std::string& builder,
                            {"n", std::to_string(n)}});
 }
 
-void add_homework(uint64_t n, const std::string& family) {
-  auto p = std::make_shared<Prepared>(prepare(n, "homework", {}, family));
+/* The secondary trace of the render, after its check. */
+void add_secondary(const std::string& builder, const std::string& family, uint64_t n,
+                   const std::shared_ptr<const DiffuseWorkload>& w, const TreeView& tree,
+                   const std::shared_ptr<const void>& keep, const Traversal& traversal) {
+  const std::string line = builder + "/" + std::string(traversal.name);
+  require_nearest_hits(line + " (" + family + ")", *w, tree, traversal, 2);
+  const std::string name =
+      bench_name("BM_Secondary", {{"builder", builder},
+                                  {"traversal", std::string(traversal.name)},
+                                  {"slab", "williams"},
+                                  {"scene", family},
+                                  {"spp", std::to_string(w->spp)},
+                                  {"row_stride", std::to_string(w->row_stride)},
+                                  {"n", std::to_string(n)}});
+  add_benchmark(name,
+                [w, tree, keep, &traversal](benchmark::State& state) {
+                  time_rays(state, tree, traversal, w->rays, Query::closest);
+                  state.counters["image_rays"] = w->image_rays;
+                })
+      ->UseRealTime()
+      ->Unit(benchmark::kMillisecond);
+}
+
+void add_homework(uint64_t n, const std::string& family, const std::shared_ptr<Prepared>& p,
+                  const std::shared_ptr<const DiffuseWorkload>& w) {
   const Traversal& traversal = fastest_traversal(TreeKind::homework);
   const std::string name(traversal.name);
   require_reference_image("homework/" + name, n, trace_frame(p->view(), Camera{}, traversal),
@@ -43,9 +73,11 @@ void add_homework(uint64_t n, const std::string& family) {
                                                                           benchmark::State& state) {
     time_trace(state, p->view(), traversal);
   })->Unit(benchmark::kMillisecond);
+  add_secondary("homework", family, n, w, p->view(), p, traversal);
 }
 
-void add_bvh(uint64_t n, const std::string& family, const BvhBuilderInfo& builder) {
+void add_bvh(uint64_t n, const std::string& family, const BvhBuilderInfo& builder,
+             const std::shared_ptr<const DiffuseWorkload>& w) {
   const std::string name(builder.name);
   const Traversal& packets = fastest_traversal(TreeKind::bvh);
   auto p = std::make_shared<PreparedBvh>(prepare_bvh(n, builder, {}, family));
@@ -65,6 +97,7 @@ void add_bvh(uint64_t n, const std::string& family, const BvhBuilderInfo& builde
   add_benchmark(fields_name("BM_Trace", name, std::string(packets.name), family, n),
                 [p, &packets](benchmark::State& state) { time_trace(state, p->view(), packets); })
       ->Unit(benchmark::kMillisecond);
+  add_secondary(name, family, n, w, p->view(), p, packets);
 }
 
 void register_all(ExperimentArgs& args) {
@@ -74,6 +107,9 @@ void register_all(ExperimentArgs& args) {
   for (const BvhBuilderInfo& b : bvh_builders()) every_builder.emplace_back(b.name);
   const auto families = args.words("scenes", every_family);
   const auto names = args.words("builders", every_builder);
+  // The homework's "more samples per pixel", at the realistic bound the analysis takes.
+  const uint64_t spp = args.integer("spp", 64, 1, 1024);
+  const uint64_t row_stride = args.integer("row_stride", 16, 1, Camera{}.height);
   args.reject_unused();
   std::vector<const BvhBuilderInfo*> builders;
   for (const std::string& name : names) {
@@ -83,9 +119,13 @@ void register_all(ExperimentArgs& args) {
   for (const std::string& family : families) scene_of(1, family);  // known names only
   for (const uint64_t n : sizes) {
     for (const std::string& family : families) {
-      progress("N = " + std::to_string(n) + ", " + family + ": every tree's image");
-      add_homework(n, family);
-      for (const BvhBuilderInfo* b : builders) add_bvh(n, family, *b);
+      progress("N = " + std::to_string(n) + ", " + family +
+               ": every tree's image and the render's diffuse rays");
+      auto homework = std::make_shared<Prepared>(prepare(n, "homework", {}, family));
+      auto w = std::make_shared<const DiffuseWorkload>(
+          diffuse_workload(*homework, n, family, spp, row_stride));
+      add_homework(n, family, homework, w);
+      for (const BvhBuilderInfo* b : builders) add_bvh(n, family, *b, w);
     }
   }
 }

@@ -1,9 +1,12 @@
 // Every core: the homework build and its traces, and the binned-SAH tree's trace by 4x4 ray
-// packets (bvhlab's fastest), on 1 and 2 threads, side by side. Each thread count must build the
-// byte-identical tree and trace the identical image before it is timed.
+// packets (bvhlab's fastest), on 1 and 2 threads, side by side; and the same traversals on the
+// image's diffuse secondary rays (trace/diffuse.h), where a renderer spends its time. Each thread
+// count must build the byte-identical tree, trace the identical image and give the reference's
+// nearest hit to every diffuse ray before it is timed.
 
 #include <cstring>
 
+#include "bench/diffuse_workload.h"
 #include "bench/harness.h"
 #include "bench/timed.h"
 
@@ -14,6 +17,7 @@ void register_all(ExperimentArgs& args) {
   const auto sizes = args.integers("spheres", {1000000, 10000000}, 1, Node::kMaxPrims - 1);
   const auto counts = args.integers("threads", {1, 2}, 1, 256);
   const auto names = args.words("traversals", registered_traversals(TreeKind::homework));
+  const uint64_t spp = args.integer("spp", 4, 1, 1024);
   args.reject_unused();
   supported_traversals(names, TreeKind::homework);  // known names of the homework tree only
   const BuilderInfo& builder = builder_named("homework");
@@ -22,6 +26,25 @@ void register_all(ExperimentArgs& args) {
     progress("N = " + std::to_string(n) + ": the tree and image for every thread count");
     auto one = std::make_shared<Prepared>(prepare(n, "homework"));
     auto sah = std::make_shared<PreparedBvh>(prepare_bvh(n, bvh_builder_named("sah_binned")));
+    auto diffuse =
+        std::make_shared<const DiffuseWorkload>(diffuse_workload(*one, n, "uniform", spp));
+    const auto add_secondary = [&](const std::string& builder, const TreeView& tree,
+                                   const Traversal& traversal, uint64_t t) {
+      const std::string line = builder + "/" + std::string(traversal.name);
+      require_nearest_hits(line + " on " + std::to_string(t) + " threads", *diffuse, tree,
+                           traversal, int(t));
+      add_benchmark(bench_name("BM_Secondary", {{"builder", builder},
+                                                {"traversal", std::string(traversal.name)},
+                                                {"slab", "williams"},
+                                                {"spp", std::to_string(spp)},
+                                                {"threads", std::to_string(t)},
+                                                {"n", std::to_string(n)}}),
+                    [diffuse, one, sah, tree, &traversal, t](benchmark::State& state) {
+                      time_rays(state, tree, traversal, diffuse->rays, Query::closest, int(t));
+                    })
+          ->UseRealTime()
+          ->Unit(benchmark::kMillisecond);
+    };
     for (const uint64_t t : counts) {
       const int threads = int(t);
       const Prepared p = prepare(n, "homework", {kDefaultCutoff, threads});
@@ -52,6 +75,7 @@ void register_all(ExperimentArgs& args) {
                       })
             ->UseRealTime()
             ->Unit(benchmark::kMillisecond);
+        add_secondary("homework", one->view(), traversal, t);
       }
       const std::string packet_name(packets.name);
       require_reference_image(
@@ -67,6 +91,7 @@ void register_all(ExperimentArgs& args) {
                     })
           ->UseRealTime()
           ->Unit(benchmark::kMillisecond);
+      add_secondary("sah_binned", sah->view(), packets, t);
     }
   }
 }

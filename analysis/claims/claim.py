@@ -49,7 +49,7 @@ HYPOTHESES = {
     "f": "A non-recursive traversal is faster than the recursive one.",
     "g": "N far from a power of two gives long thin boxes that catch rays.",
     "h": "Longest-axis cuts improve the trace somewhat but make the total slightly worse.",
-    "i": "For realistic ray tracing a better structure pays off.",
+    "i": "For realistic ray tracing a better structure pays off many times over.",
     "j": "The build's expected running time is O(N lg N).",
     "k": "1,000,000 spheres would have thrashed in 128 MB of main memory.",
     "l": "With one sample per pixel, a lot of preprocessing is not all that useful.",

@@ -39,9 +39,9 @@ H_TRACE = stats.between(1 / v.MUCH_FASTER, 1 / v.FASTER,
 H_TOTAL = stats.between(v.FASTER, SLIGHTLY, f"{v.FASTER:g} < total ÷ cycling < {SLIGHTLY:g}")
 H_TEXT = f"{H_TRACE.text} and {H_TOTAL.text} at every N"
 H_RESOLUTION = v.EQUIVALENCE  # an interval wider than ±2% cannot tell "somewhat" from nothing
-I = stats.below(1 / v.FASTER, f"a better tree's trace ÷ the homework tree's < {1 / v.FASTER:.3f} "
-                              f"with break-even k* <= {REALISTIC_SPP} spp (its whole interval), "
-                              "in every scene family, each tree at its fastest traversal and "
-                              "every tree at each traversal they share")
+I = stats.above(v.MANY_TIMES, f"the homework tree's total ÷ the best better tree's, a render "
+                               f"of {REALISTIC_SPP} spp (cold build + primary image + diffuse "
+                               f"rays), > {v.MANY_TIMES:g} in every scene family, against the "
+                               "homework tree at its own traversal and as a BVH at the same one")
 EQUIVALENT_TEXT = (f"[1/{1 + v.EQUIVALENCE:g}, {1 + v.EQUIVALENCE:g}] = "
                    f"[{1 / (1 + v.EQUIVALENCE):.3f}, {1 + v.EQUIVALENCE:g}]")

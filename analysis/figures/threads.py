@@ -1,5 +1,5 @@
-"""reports/figures/threads.png: speedup over one thread of each build and trace configuration,
-with 95% bootstrap intervals, against N; the ideal and the speed goal dashed."""
+"""reports/figures/threads.png: speedup over one thread of each build, trace and secondary-trace
+configuration, with 95% bootstrap intervals, against N; the ideal and the speed goal dashed."""
 from __future__ import annotations
 
 import numpy as np
@@ -35,6 +35,6 @@ def figure(t: pd.DataFrame) -> Figure:
     ax.set_ylim(0, top * 1.15)
     ax.set_xlabel("spheres N")
     ax.set_ylabel("speedup over one thread")
-    ax.set_title("Every core: builds (warm) and traces")
+    ax.set_title("Every core: builds (warm), images and their diffuse rays")
     ax.legend()
     return fig

@@ -30,6 +30,7 @@ COUNTERS: dict[str, dict[str, tuple[str, ...]]] = {
     "slab_test": {"BM_SlabBatch": ("pairs",), "BM_Trace": ("box_tests_per_ray", "rays")},
     "power_of_two": {"BM_Trace": ("box_tests_per_ray", "sah_cost", "thin_fraction")},
     "process_times": {"BM_Process": ("max_rss_kb", "user_seconds", "sys_seconds")},
+    "scene_families": {"BM_Secondary": ("rays", "image_rays")},
 }
 # The experiments a report is made of, in the order their sections come.
 EXPERIMENTS = tuple(e for e in BENCHMARKS if e != "process_times")

@@ -9,6 +9,7 @@ from analysis.claims.claim import Claim
 from analysis.figures import break_even as fig_break_even
 from analysis.figures import embree as fig_embree
 from analysis.figures import modern_trees as fig_modern_trees
+from analysis.figures import rendering as fig_rendering
 from analysis.figures import secondary as fig_secondary
 from analysis.figures import threads as fig_threads
 from analysis.report.inputs import Inputs
@@ -17,6 +18,7 @@ from analysis.stats import goals
 from analysis.tables import break_even as table_break_even
 from analysis.tables import embree as table_embree
 from analysis.tables import modern_trees as table_modern_trees
+from analysis.tables import rendering as table_rendering
 from analysis.tables import secondary as table_secondary
 from analysis.tables import threads as table_threads
 
@@ -61,8 +63,9 @@ def modern_trees(inp: Inputs, claims: dict[str, Claim], part: Part) -> list[str]
 def threads(inp: Inputs, claims: dict[str, Claim], part: Part) -> list[str]:
     t = table_threads.table(inp.ours.frame("threads"))
     return ["The homework's build (warm, breakpoint 8) and its traces, and the binned-SAH "
-            "tree's trace by 4x4 ray packets, on 1 and 2 threads (std::thread): the same tree "
-            "and the same image for any thread count. "
+            "tree's trace by 4x4 ray packets, on 1 and 2 threads (std::thread), of the image and "
+            "of its diffuse secondary rays (the secondary rays' workload, nearest hits): the "
+            "same tree, the same image and the same hits for any thread count. "
             "Speedup = one thread's median ÷ T threads' median, with a bootstrap interval.", "",
             *_show(part, table_threads, fig_threads, t, "Speedup over one thread"), "",
             f"**Verdict**: {table_threads.verdict(t)}", "",
@@ -73,7 +76,9 @@ def secondary(inp: Inputs, claims: dict[str, Claim], part: Part) -> list[str]:
     t = table_secondary.table(inp.ours.frame("secondary"))
     return ["What a renderer traces after the image: from each pixel whose primary ray hit a "
             "sphere, in row-major pixel order, spp diffuse rays (`trace/diffuse.h`): from the "
-            "hit point moved 1e-3 min(r, 0.25/cbrt(N)) along the outward normal, "
+            "hit point moved 1e-3 min(r, 0.25/cbrt(N)) along the outward normal (but at "
+            "least 2^-22 (max |centre coordinate| + r), a few float spacings of the sphere's "
+            "own coordinates), "
             "cosine-weighted about it (Malley's method in the basis of Duff et al. 2017), the "
             "two uniforms of each ray from one SplitMix64 seeded 777. The rays are made from the "
             "reference image before any clock starts and are the same array for every "
@@ -114,6 +119,27 @@ def _same_traversal(frame, families: tuple[str, ...], part: Part) -> list[str]:
             f"**Verdict**: {table_break_even.verdict(t)}", ""]
 
 
+def _rendering(frame, families: tuple[str, ...], part: Part) -> list[str]:
+    t = table_rendering.table(frame, families)
+    if t.empty:
+        return []
+    spp, stride = int(t["spp"].iloc[0]), int(t["row_stride"].iloc[0])
+    return ["**The realistic render, measured.** After the primary image, "
+            f"{spp} diffuse rays from every hit pixel (the secondary rays' workload: seeded, "
+            "cosine-weighted about the normal), their nearest hits traced by each tree's fastest "
+            "traversal, checked first bit for bit against the homework tree's recursive one. "
+            f"A render that long is timed on the diffuse rays of every {stride}th row, the very "
+            "rays the whole render has there, and their time scaled by the whole render's ray "
+            "count over theirs (a systematic sample: rows apart share less cache than "
+            "neighbouring rows, so the scaled time may err long, for every tree). Each render "
+            "total B + T + S with "
+            "its interval, and how many times over the homework tree's total it is, against "
+            "the homework tree at its own traversal and laid out as a BVH at the same one:", "",
+            *_show(part, table_rendering, fig_rendering, t,
+                   "Render time by part, per scene family"), "",
+            f"**Verdict**: {table_rendering.verdict(t)}", ""]
+
+
 def break_even(inp: Inputs, claims: dict[str, Claim], part: Part) -> list[str]:
     frame = inp.ours.frame("scene_families")
     families = inp.ours.registries("scene_families").scene_families
@@ -129,6 +155,7 @@ def break_even(inp: Inputs, claims: dict[str, Claim], part: Part) -> list[str]:
                    "Total time against samples per pixel"), "",
             f"**Verdict**: {table_break_even.verdict(t)}", "",
             *_same_traversal(frame, families, part),
+            *_rendering(frame, families, part),
             f"**Verdict on (i), \"{c.hypothesis}\"**: *{c.verdict}*. {c.sentence}"]
 
 

@@ -66,8 +66,8 @@ def test_every_section_is_there(made):
 def test_every_figure_is_a_png(made):
     links = re.findall(r"!\[[^\]]*\]\(([^)]+)\)", made["md"])
     figures = [l for l in links if l.startswith("figures/")]
-    assert len(figures) == 17
-    for name in ("embree", "modern_trees", "threads", "break_even"):
+    assert len(figures) == 18
+    for name in ("embree", "modern_trees", "threads", "break_even", "rendering"):
         assert f"figures/{name}.png" in figures
     for link in links:
         path = (made["out"] / link).resolve()
@@ -77,14 +77,14 @@ def test_every_figure_is_a_png(made):
             assert path.with_suffix(".svg").read_text().lstrip().startswith("<?xml"), link
     tables = {p.name for p in (made["out"] / "tables").iterdir()}
     assert {"build_modes.md", "embree.md", "modern_trees.md", "threads.md",
-            "break_even.md"} <= tables
+            "break_even.md", "rendering.md"} <= tables
 
 
 def test_html_is_self_contained(made):
     html = made["html"]
     assert html.startswith("<!DOCTYPE html>")
     assert 'src="figures/' not in html and 'src="../' not in html
-    assert html.count('src="data:image/png;base64,') == 17 + len(IMAGES)
+    assert html.count('src="data:image/png;base64,') == 18 + len(IMAGES)
     assert "<table>" in html
 
 
@@ -227,14 +227,19 @@ def test_sections_beyond_the_homework_follow_the_fixture(made):
     # Embree's goals need N = 10^6 and 10^7; the quick run measures the thread goals only.
     assert secondary.count("- [") == 6 and secondary.count("**not measured**") == 4
     assert "occlusion: bvhlab's fastest on one thread >= 1.8x on 2 threads" in secondary
-    # One goal line per configuration: the homework build, its recursive trace, the packets'.
-    assert threads.count("- [") == 3 and "build speedup >= 1.8x on 2 cores (homework" in threads
+    # One goal line per configuration: the homework build, its recursive trace, the packets',
+    # and the two traces of the diffuse rays.
+    assert threads.count("- [") == 5 and "build speedup >= 1.8x on 2 cores (homework" in threads
     assert "trace speedup >= 1.8x on 2 cores (sah_binned / packet16_avx512" in threads
+    assert "secondary trace speedup >= 1.8x on 2 cores (sah_binned / packet16_avx512, 1 spp" \
+        in threads
     scenes = md.split("### 3.12 Scene families and break-even")[1].split("## 4.")[0]
     assert "ground: lbvh never" in scenes and "sah_binned at k >= 2.9 spp" in scenes
     assert "against homework_bvh" in scenes
+    assert "The realistic render, measured." in scenes and "figures/rendering.png" in scenes
+    assert "homework_bvh ÷ sah_binned" in scenes.split("Verdict on (i)")[1]
     assert (made["out"] / "tables" / "break_even_same_traversal.md").is_file()
-    assert "Spearman" in md and "- **(i) " in md and "pays off by" in md
+    assert "Spearman" in md and "- **(i) " in md and "homework ÷ sah_binned" in md
 
 
 def _break_truncated(p: Path) -> str:

@@ -30,6 +30,7 @@ EXCITING = 1.2      # "not by enough to get excited about": less than 1.2x
 DOMINATES = 1.02    # one part "dominates" another: at least 2% more time
 MORE = 1.02         # a count or share "grows": by at least 2%
 BOTTLENECK = 0.5    # "the bottleneck": more than half of the time
+MANY_TIMES = 2.0    # "pay off many times over": the whole job in at most half the time
 INF = math.inf
 
 

@@ -110,6 +110,17 @@ def test_thread_speedup():
     assert r.speedup == pytest.approx(expected.ratio(_runs("threads", base.format(1)),
                                                      _runs("threads", base.format(2))))
     assert r.speedup_lo <= r.speedup <= r.speedup_hi
+    d = t[(t["what"] == "secondary trace") & (t["threads"] == 2)]
+    assert set(d["config"]) == {"homework / recursive, 1 spp",
+                                "sah_binned / packet16_avx512, 1 spp"}
+    base = ("BM_Secondary/builder:sah_binned/traversal:packet16_avx512/slab:williams/spp:1/"
+            "threads:{}/n:100000/real_time")
+    r = d[d["config"].str.startswith("sah_binned")].iloc[0]
+    assert r.speedup == pytest.approx(expected.ratio(_runs("threads", base.format(1)),
+                                                     _runs("threads", base.format(2))))
+    assert list(dict.fromkeys(t["what"])) == ["build", "trace", "secondary trace"]
+    assert [g.text.split(" speedup")[0] for g in table_threads.goals_of(t)].count(
+        "secondary trace") == 2
 
 
 def test_break_even_table_and_cases():
@@ -151,27 +162,24 @@ def _better(frame, family: str):
 def test_claim_i_follows_the_numbers():
     loaded = _loaded("scene_families")
     sf, registries = loaded.frame, loaded.registries
-    assert claim_i({"scene_families": sf}, registries).verdict in OUTCOMES
+    c = claim_i({"scene_families": sf}, registries)
+    # Three times over the homework tree at its own traversal, under twice as a BVH: split.
+    assert c.verdict == "inconclusive", c.sentence
+    assert "homework ÷ sah_binned" in c.sentence and "homework_bvh ÷ sah_binned" in c.sentence
+    assert c.effect.startswith("homework_bvh ÷ sah_binned render total")
     fast = sf.copy()
-    for family in ("BM_Trace", "BM_Build"):  # ten times faster to build and to trace, anywhere
-        fast.loc[_better(fast, family), "seconds"] *= 0.1
-    c = claim_i({"scene_families": fast}, registries)
-    assert c.verdict == "supported", c.sentence
-    assert "every tree at" in c.sentence and "against the homework tree as a BVH" in c.sentence
+    fast.loc[_better(fast, "BM_Secondary"), "seconds"] *= 0.2
+    assert claim_i({"scene_families": fast}, registries).verdict == "supported"
     slow = sf.copy()
-    slow.loc[_better(slow, "BM_Trace"), "seconds"] *= 10  # no better tree traces faster anywhere
-    c = claim_i({"scene_families": slow}, registries)
-    assert c.verdict == "refuted" and "no better builder traces at least 2.0% faster" in c.sentence
+    slow.loc[_better(slow, "BM_Secondary"), "seconds"] *= 5
+    assert claim_i({"scene_families": slow}, registries).verdict == "refuted"
 
 
-def test_claim_i_is_refuted_when_a_faster_trace_repays_its_build_only_beyond_64_spp():
+def test_claim_i_needs_the_render_with_secondary_rays():
     loaded = _loaded("scene_families")
-    costly = loaded.frame.copy()
-    costly.loc[_better(costly, "BM_Trace"), "seconds"] *= 0.1  # every better tree traces faster
-    costly.loc[_better(costly, "BM_Build"), "seconds"] *= 1e5  # but builds for ages
-    c = claim_i({"scene_families": costly}, loaded.registries)
-    assert c.verdict == "refuted", c.sentence
-    assert "only after 64 spp" in c.sentence
+    primary = loaded.frame[loaded.frame["family"] != "BM_Secondary"]
+    c = claim_i({"scene_families": primary}, loaded.registries)
+    assert c.verdict == "not tested yet" and "no render with secondary rays" in c.sentence
 
 
 def test_claim_i_without_break_even_names_builders_beyond_the_homework_tree():

@@ -162,7 +162,8 @@ def verdict(t: pd.DataFrame) -> str:
     return (f"When a better tree pays for its build against {t['baseline'].iloc[0]}, at each "
             f"family's largest N (up to {n}): "
             + "; ".join(parts) + ". The totals are a model: k images of primary rays are taken "
-            "to cost k times one; secondary rays, less coherent, are not measured.")
+            "to cost k times one; the render with diffuse rays, less coherent, is measured in "
+            "the rendering table.")
 
 
 def from_modern_trees(df: pd.DataFrame) -> pd.DataFrame:

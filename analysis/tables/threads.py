@@ -1,29 +1,36 @@
-"""reports/tables/threads.md: each build (warm) and trace configuration on 1 and more threads:
-medians with 95% intervals and the speedup over one thread of the same configuration, with a
-bootstrap interval; and the speed goal of at least 1.8x on 2 cores for build and for trace."""
+"""reports/tables/threads.md: each build (warm), trace and secondary-trace (the image's diffuse
+rays) configuration on 1 and more threads: medians with 95% intervals and the speedup over one
+thread of the same configuration, with a bootstrap interval; and the speed goal of at least 1.8x
+on 2 cores for each."""
 from __future__ import annotations
 
 import pandas as pd
 
 from analysis import stats
+from analysis.load.names import field_text
 from analysis.stats import goals
 from analysis.util import fmt
 
 NAME = "threads"
 GOAL = 1.8
-WHAT = {"BM_Build": "build", "BM_Trace": "trace"}
+WHAT = {"BM_Build": "build", "BM_Trace": "trace", "BM_Secondary": "secondary trace"}
 
 
 def _config(family: str, g: pd.DataFrame) -> str:
     builder = str(g["builder"].iloc[0])
-    return builder if family == "BM_Build" else f"{builder} / {g['traversal'].iloc[0]}"
+    if family == "BM_Build":
+        return builder
+    config = f"{builder} / {g['traversal'].iloc[0]}"
+    return f"{config}, {field_text(g['spp'].iloc[0])} spp" if family == "BM_Secondary" else config
 
 
 def table(df: pd.DataFrame) -> pd.DataFrame:
     rows = []
     df = df[df["family"].isin(WHAT)]
     keys = ["family", "builder", "traversal", "n"]
-    for _, g in sorted(df.fillna({"traversal": ""}).groupby(keys), key=lambda kv: kv[0]):
+    order = list(WHAT)
+    for _, g in sorted(df.fillna({"traversal": ""}).groupby(keys),
+                       key=lambda kv: (order.index(kv[0][0]), kv[0])):
         family, n = g["family"].iloc[0], g["n"].iloc[0]
         one = g.loc[g["threads"] == 1, "seconds"]
         for threads, sub in sorted(g.groupby("threads")):
@@ -48,7 +55,7 @@ def goals_of(t: pd.DataFrame) -> list[goals.Goal]:
     """>= 1.8x on 2 threads at the largest N measured: one line per build and per trace
     configuration."""
     out = []
-    for what in ("build", "trace"):
+    for what in WHAT.values():
         sub = t[(t["what"] == what) & (t["threads"] == 2)]
         text = f"{what} speedup >= {GOAL}x on 2 cores"
         if sub.empty:

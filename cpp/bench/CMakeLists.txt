@@ -1,5 +1,5 @@
 # What every experiment binary shares: context, flags, verified scenes and timed bodies.
-add_library(bvhlab_bench STATIC args.cpp context.cpp harness.cpp host_probe.cpp prepared.cpp progress_reporter.cpp timed.cpp)
+add_library(bvhlab_bench STATIC args.cpp context.cpp diffuse_workload.cpp harness.cpp host_probe.cpp prepared.cpp progress_reporter.cpp timed.cpp)
 # Its generated header is each copy's own (experiments/o2/ makes one with other flags).
 target_include_directories(bvhlab_bench PUBLIC ${PROJECT_SOURCE_DIR}/cpp
                            PRIVATE ${PROJECT_BINARY_DIR}/generated/$<TARGET_PROPERTY:NAME>)

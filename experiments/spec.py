@@ -29,6 +29,11 @@ class ExperimentError(Exception):
         self.exit_status = exit_status
 
 
+class StaleResults(ExperimentError):
+    """A results file measured for another grid than its experiment file now asks: sound, but
+    out of date until measured again."""
+
+
 @dataclass(frozen=True)
 class Profile:
     processes: int  # separate processes of the binary, each with every repetition
@@ -99,8 +104,8 @@ def recorded_args(context: dict, profile_args: dict) -> dict[str, list[str]]:
     raises ExperimentError when they are missing, malformed or not the profile's `args`: such a
     file was measured for another grid than the one it is read for."""
     if ARGS_KEY not in context:
-        raise ExperimentError(f"context lacks {ARGS_KEY} (written before runs recorded their "
-                              "arguments: measure it again)")
+        raise StaleResults(f"context lacks {ARGS_KEY} (written before runs recorded their "
+                           "arguments: measure it again)")
     try:
         recorded = json.loads(context[ARGS_KEY])
     except (TypeError, json.JSONDecodeError) as e:
@@ -112,8 +117,8 @@ def recorded_args(context: dict, profile_args: dict) -> dict[str, list[str]]:
         have = recorded.get(arg)
         if have != [str(v) for v in wanted]:
             shown = ",".join(have) if have is not None else "its default"
-            raise ExperimentError(f"measured with --{arg} {shown}, but the experiment file asks "
-                                  f"for {','.join(str(v) for v in wanted)}: measure it again")
+            raise StaleResults(f"measured with --{arg} {shown}, but the experiment file asks "
+                               f"for {','.join(str(v) for v in wanted)}: measure it again")
     return recorded
 
 

@@ -6,8 +6,6 @@ from analysis import stats
 from analysis.stats import verdicts as v
 from analysis.tables.power_of_two import THIN_ASPECT
 
-REALISTIC_SPP = 64  # samples per pixel a realistic image takes, at most, for (i)
-
 
 def _share(r: float) -> str:
     return f"{100 * r / (1 + r):.1f}%"
@@ -40,8 +38,9 @@ H_TOTAL = stats.between(v.FASTER, SLIGHTLY, f"{v.FASTER:g} < total ÷ cycling < 
 H_TEXT = f"{H_TRACE.text} and {H_TOTAL.text} at every N"
 H_RESOLUTION = v.EQUIVALENCE  # an interval wider than ±2% cannot tell "somewhat" from nothing
 I = stats.above(v.MANY_TIMES, f"the homework tree's total ÷ the best better tree's, a render "
-                               f"of {REALISTIC_SPP} spp (cold build + primary image + diffuse "
-                               f"rays), > {v.MANY_TIMES:g} in every scene family, against the "
-                               "homework tree at its own traversal and as a BVH at the same one")
+                               "of many diffuse rays a hit pixel (scene_families' spp: cold "
+                               "build + primary image + diffuse rays), > "
+                               f"{v.MANY_TIMES:g} in every scene family, against the homework "
+                               "tree at its own traversal and as a BVH at the same one")
 EQUIVALENT_TEXT = (f"[1/{1 + v.EQUIVALENCE:g}, {1 + v.EQUIVALENCE:g}] = "
                    f"[{1 / (1 + v.EQUIVALENCE):.3f}, {1 + v.EQUIVALENCE:g}]")

@@ -1,9 +1,11 @@
 """Claim (i): "for more 'realistic' ray-tracing problems, a good structure (that is, better than
 the one I used) could certainly pay off many times over", judged on a measured realistic render
-(analysis.tables.rendering): cold build, primary image and 64 diffuse rays a hit pixel, the
+(analysis.tables.rendering): cold build, primary image and many diffuse rays a hit pixel, the
 homework tree's total over the best better tree's in every scene family, against the homework
 tree at its own traversal and laid out as a BVH at the same traversal as the others."""
 from __future__ import annotations
+
+import math
 
 from analysis import stats
 from analysis.claims import margins
@@ -13,34 +15,45 @@ from analysis.tables import rendering as tr
 from analysis.util import fmt
 
 
+def _smaller(a: float, b: float) -> bool:
+    """a < b, with NaN larger than any number."""
+    return not math.isnan(a) and (math.isnan(b) or a < b)
+
+
 def _claim_i_measured(frames: Frames, scene_families: tuple[str, ...]) -> Claim | None:
-    """(i) in every family at its largest N and against both baselines, the best better tree by
-    its render total: supported only when every comparison says so."""
+    """(i) in every family at its largest N and against both baselines, the better tree of the
+    smallest render total: supported only when every comparison says so, and every family with
+    a render was judged. The family of intervals counts every better tree's comparisons, as the
+    best is chosen on the same data."""
     sf = frames.get("scene_families")
     if sf is None or not (sf["family"] == tr.FAMILY).any():
         return None
-    best = tr.best_better(tr.table(sf, scene_families))
-    k = len(best) * len(tr.BASELINES)
+    candidates = tr.judged(tr.table(sf, scene_families))
+    k = sum(len(at) for at in candidates.values()) * len(tr.BASELINES)
     if not k:
         return None
     level = stats.bonferroni(k)
     t = tr.table(sf, scene_families, level)
     per, parts, shown = [], [], None
-    for scene, b in best.items():
-        r = t[(t["scene"] == scene) & (t["n"] == b["n"]) & (t["builder"] == b["builder"])].iloc[0]
+    for scene, b in tr.best_better(t).items():
         for base in tr.BASELINES:
-            per.append(stats.verdict(r[f"over_{base}_lo"], r[f"over_{base}_hi"], margins.I))
-            if shown is None or r[f"over_{base}"] < shown[1][f"over_{shown[0]}"]:
-                shown = (base, r)
-        parts.append(f"{scene} (N = {fmt.count(r['n'])}, {r['builder']} by {r['traversal']}): "
-                     + ", ".join(tr.over_text(r, b) for b in tr.BASELINES))
+            per.append(stats.verdict(b[f"over_{base}_lo"], b[f"over_{base}_hi"], margins.I))
+            if shown is None or _smaller(b[f"over_{base}"], shown[1][f"over_{shown[0]}"]):
+                shown = (base, b)
+        parts.append(f"{scene} (N = {fmt.count(b['n'])}, {b['builder']} by {b['traversal']}): "
+                     + ", ".join(tr.over_text(b, base) for base in tr.BASELINES))
+    unjudged = [s for s in dict.fromkeys(t["scene"]) if s not in candidates]
+    if unjudged:
+        per.append(stats.INCONCLUSIVE)
+        parts.append(f"not judged, without a render of both baselines: {', '.join(unjudged)}")
     base, r = shown
     sentence = (f"A render of {r['spp']} diffuse rays a hit pixel after the primary image, cold "
                 "build included, each tree at its fastest traversal: the homework tree's total "
                 "over the better tree's of the smallest, against the homework tree at its own "
                 f"traversal ({tr.BASELINE}) and laid out as a BVH at the same traversal as the "
                 f"others ({tr.SAME_TRAVERSAL_BASELINE}), at each family's largest N — "
-                + "; ".join(parts) + f" ({family_text(k)}; {tr.sample_text(r)}).")
+                + "; ".join(parts) + f" ({family_text(k)}, every better tree's; "
+                f"{tr.sample_text(r)}).")
     return Claim("i", HYPOTHESES["i"], stats.combine(per),
                  f"{base} ÷ {r['builder']} render total, {r['scene']}, N = {fmt.count(r['n'])}",
                  r[f"over_{base}"], r[f"over_{base}_lo"], r[f"over_{base}_hi"], sentence,

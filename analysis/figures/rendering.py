@@ -1,6 +1,7 @@
 """reports/figures/rendering.png: the realistic render, one panel a scene family at its largest
-N: each tree's cold build, primary image and diffuse rays stacked into its render total, with
-the total's 95% interval."""
+N: each tree's cold build, primary image and diffuse rays stacked (each part's own estimate),
+and the render total's estimate with its 95% interval (per process, so its centre may sit a
+little off the stack's end)."""
 from __future__ import annotations
 
 import numpy as np

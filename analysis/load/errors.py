@@ -7,6 +7,10 @@ class LoadError(Exception):
     exit_status = 2
 
 
+class StaleError(LoadError):
+    """A results file measured for another grid than its experiment file now asks."""
+
+
 class ReadError(LoadError):
     """A file or folder the system would not let us read (permissions, I/O)."""
     exit_status = 5

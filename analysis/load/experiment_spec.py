@@ -6,7 +6,7 @@ from pathlib import Path
 from types import ModuleType
 
 from analysis.load import paths
-from analysis.load.errors import LoadError, ReadError
+from analysis.load.errors import LoadError, ReadError, StaleError
 from analysis.load.runner_module import runner_module
 
 
@@ -36,5 +36,7 @@ def recorded_args(path: Path, context: dict, profile_args: dict) -> dict[str, li
     module = _spec_module()
     try:
         return module.recorded_args(context, profile_args)
+    except module.StaleResults as e:
+        raise StaleError(f"{path}: {e}") from None
     except module.ExperimentError as e:
         raise LoadError(f"{path}: {e}") from None

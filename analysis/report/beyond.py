@@ -128,7 +128,7 @@ def _rendering(frame, families: tuple[str, ...], part: Part) -> list[str]:
             f"{spp} diffuse rays from every hit pixel (the secondary rays' workload: seeded, "
             "cosine-weighted about the normal), their nearest hits traced by each tree's fastest "
             "traversal, checked first bit for bit against the homework tree's recursive one. "
-            f"A render that long is timed on the diffuse rays of every {stride}th row, the very "
+            f"A render that long is timed on the diffuse rays of one row in {stride}, the very "
             "rays the whole render has there, and their time scaled by the whole render's ray "
             "count over theirs (a systematic sample: rows apart share less cache than "
             "neighbouring rows, so the scaled time may err long, for every tree). Each render "

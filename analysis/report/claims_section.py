@@ -78,15 +78,17 @@ def replicated_line(claims: list[Claim], replicate: list[Claim]) -> str:
             f"same; {'; '.join(differ)}.")
 
 
-def no_replicate(folder: Path) -> str:
-    return (f"*No replicate*: `{folder}/` does not exist, so this report shows the first run "
+def no_replicate(folder: Path, stale: str | None = None) -> str:
+    why = "does not exist" if stale is None else \
+        f"holds a run measured otherwise than the experiment files now ask ({stale})"
+    return (f"*No replicate*: `{folder}/` {why}, so this report shows the first run "
             "only. `make replicate` (with the same `PROFILE` and `MACHINE`) measures every "
             "experiment again into it, keeping the first run, and the report then sets each "
             "verdict and effect beside the replicate's.")
 
 
 def claims_section(claims: list[Claim], replicate: list[Claim] | None = None,
-                   replicate_folder: Path | None = None) -> Part:
+                   replicate_folder: Path | None = None, stale: str | None = None) -> Part:
     part = Part(["## 4. The homework's claims", "",
                  "Each claim as a hypothesis with its practical margin (the effects it predicts), "
                  "its verdict from the process-level interval, the effect measured and one "
@@ -106,7 +108,7 @@ def claims_section(claims: list[Claim], replicate: list[Claim] | None = None,
     if replicate is not None:
         part.add(replicated_line(claims, replicate), "")
     elif replicate_folder is not None:
-        part.add(no_replicate(replicate_folder), "")
+        part.add(no_replicate(replicate_folder, stale), "")
     for c in claims:
         part.add(f"- **({c.key}) {c.hypothesis}** *{c.verdict}.* {c.sentence}")
     part.add("")

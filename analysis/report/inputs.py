@@ -13,7 +13,7 @@ import pandas as pd
 from analysis.claims.cutoff import CONFIRM_FRAME
 from analysis.load import paths
 from analysis.load.benchmark_file import Loaded, load_file
-from analysis.load.errors import LoadError, ReadError
+from analysis.load.errors import LoadError, ReadError, StaleError
 from analysis.load.machine import (MachineResults, load_all_machines, load_machine,
                                    load_replicate, unknown_experiment)
 from analysis.load.needs import EXPERIMENTS
@@ -45,6 +45,7 @@ class Inputs:
     images_link: str          # the images folder relative to the report
     skipped: tuple[str, ...] = ()  # results files left out, one line each
     replicate: MachineResults | None = None  # make replicate's second run, if any
+    replicate_stale: str | None = None  # why a replicate there is left out: measured otherwise
     replicate_process: Loaded | None = None  # its whole-process times
     confirm: Loaded | None = None  # insertion_cutoff measured again by make tune-cutoff
 
@@ -111,7 +112,10 @@ def load_inputs(results: Path, machine: str, asked: str, profile: str, out: Path
     others = {m: r for m, r in load_all_machines(results, profile, grids).items() if m != machine}
     process, process_skipped = _process_times(
         paths.process_times_file(results, machine, profile), profile, grids)
-    replicate = load_replicate(results, machine, profile, grids)
+    try:
+        replicate, stale = load_replicate(results, machine, profile, grids), None
+    except StaleError as e:
+        replicate, stale = None, str(e)
     again, again_skipped = (None, []) if replicate is None else _process_times(
         paths.replicate_dir(results, machine, profile) / f"{paths.PROCESS_TIMES}.json", profile,
         grids)
@@ -124,5 +128,6 @@ def load_inputs(results: Path, machine: str, asked: str, profile: str, out: Path
                   tuned=load_tuned(paths.tuned_file(results, machine)), images=images,
                   image_files=files,
                   images_link=Path(os.path.relpath(images.resolve(), out.resolve())).as_posix(),
-                  skipped=skipped, replicate=replicate, replicate_process=again,
+                  skipped=skipped, replicate=replicate, replicate_stale=stale,
+                  replicate_process=again,
                   confirm=confirm)

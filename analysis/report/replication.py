@@ -143,8 +143,11 @@ def replication_section(inp: Inputs) -> Part:
     part = Part(["### 4.1 Replication", ""])
     if inp.replicate is None:
         folder = paths.replicate_dir(inp.results, inp.machine, inp.profile)
-        part.add(f"Not replicated yet: `make replicate` measures every experiment again into "
-                 f"`{folder}/`, the second run this section then compares with the first.", "")
+        why = ("Not replicated yet" if inp.replicate_stale is None else
+               f"Not compared: the replicate there was measured otherwise than the experiment "
+               f"files now ask ({inp.replicate_stale})")
+        part.add(f"{why}: `make replicate` measures every experiment again into `{folder}/`, "
+                 "the second run this section then compares with the first.", "")
         return part
     rep = inp.replicate
     part.add(f"First run: {_run_text(inp.ours)}. Replicate (`{rep.folder}`): "

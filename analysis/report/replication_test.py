@@ -108,6 +108,21 @@ def test_without_a_replicate_the_report_says_how_to_make_one(tmp_path):
     assert "`make replicate`" in md and "(replicate)" not in md.split("## 6. Provenance")[1]
 
 
+def test_a_replicate_measured_otherwise_is_left_out_and_named(tmp_path):
+    results = tmp_path / "results"
+    shutil.copytree(RESULTS, results)
+    folder = make_replicate(results, 1.0)
+    data = json.loads((folder / "threads.json").read_text())
+    data["context"]["bvhlab_args"] = data["context"]["bvhlab_args"].replace(
+        '"spp": ["1"]', '"spp": ["2"]')
+    (folder / "threads.json").write_text(json.dumps(data))
+    md = _report(results, tmp_path / "out")
+    assert "replicate: verdict" not in md
+    assert f"*No replicate*: `{folder}/` holds a run measured otherwise" in md
+    assert "threads.json: measured with --spp 2, but the experiment file asks for 1" in md
+    assert "Not compared: the replicate there was measured otherwise" in md
+
+
 def test_provenance_lists_the_replicate_files(slower):
     prov = slower["md"].split("## 6. Provenance")[1]
     folder = slower["results"] / "vm" / "quick" / "replicate"

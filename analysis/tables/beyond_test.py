@@ -175,6 +175,19 @@ def test_claim_i_follows_the_numbers():
     assert claim_i({"scene_families": slow}, registries).verdict == "refuted"
 
 
+def test_claim_i_names_a_family_it_could_not_judge():
+    loaded = _loaded("scene_families")
+    sf = loaded.frame
+    fast = sf.copy()
+    fast.loc[_better(fast, "BM_Secondary"), "seconds"] *= 0.2
+    fast = fast[~((fast["family"] == "BM_Secondary") & (fast["builder"] == "homework_bvh")
+                  & (fast["scene"] == "ground"))]
+    c = claim_i({"scene_families": fast}, loaded.registries)
+    assert c.verdict == "inconclusive", c.sentence
+    assert "not judged, without a render of both baselines: ground" in c.sentence
+    assert "Bonferroni over 12 comparisons" in c.sentence  # 3 families, 2 better trees, 2 bases
+
+
 def test_claim_i_needs_the_render_with_secondary_rays():
     loaded = _loaded("scene_families")
     primary = loaded.frame[loaded.frame["family"] != "BM_Secondary"]

@@ -35,6 +35,9 @@ def _parts(at: pd.DataFrame) -> dict[str, tuple[str, pd.Series, pd.Series, pd.Se
         s = g[g["family"] == FAMILY]
         if b.empty or t.empty or s.empty:
             continue
+        if s["traversal"].nunique() > 1 or g.loc[g["family"] == "BM_Trace", "traversal"].nunique() > 1:
+            raise ValueError(f"{builder}: one traversal a tree, each part timed once, is what a "
+                             "render total adds up")
         scale = float(s["image_rays"].iloc[0]) / float(s["rays"].iloc[0])
         out[str(builder)] = (str(s["traversal"].iloc[0]), b, t, s["seconds"] * scale)
     return out
@@ -77,16 +80,22 @@ def table(df: pd.DataFrame, scene_families: tuple[str, ...],
     return pd.DataFrame(rows)
 
 
-def best_better(t: pd.DataFrame) -> dict[str, pd.Series]:
-    """Each family's better tree (not the homework tree in either layout) of the smallest render
-    total, at the family's largest N."""
+def judged(t: pd.DataFrame) -> dict[str, pd.DataFrame]:
+    """Each family's better trees (not the homework tree in either layout) at the largest N
+    where both baselines were rendered too; a family without such an N is left out."""
     out = {}
     for scene in dict.fromkeys(t["scene"]):
-        at = t[(t["scene"] == scene) & ~t["builder"].map(is_homework_tree)]
-        at = at[at["n"] == at["n"].max()]
-        if not at.empty:
-            out[str(scene)] = at.loc[at["total"].idxmin()]
+        at = t[t["scene"] == scene]
+        complete = [n for n, g in at.groupby("n") if set(BASELINES) <= set(g["builder"])]
+        better = at[~at["builder"].map(is_homework_tree) & at["n"].isin(complete)]
+        if not better.empty:
+            out[str(scene)] = better[better["n"] == better["n"].max()]
     return out
+
+
+def best_better(t: pd.DataFrame) -> dict[str, pd.Series]:
+    """Each judged family's better tree of the smallest render total."""
+    return {scene: at.loc[at["total"].idxmin()] for scene, at in judged(t).items()}
 
 
 def markdown(t: pd.DataFrame) -> str:

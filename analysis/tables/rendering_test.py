@@ -76,3 +76,14 @@ def test_a_tree_missing_a_part_has_no_row():
     t = tr.table(df, loaded.registries.scene_families)
     assert "lbvh" not in set(t["builder"]) and not t.empty
     assert not math.isnan(t["over_homework_bvh"].iloc[0])
+
+
+def test_a_family_is_judged_at_its_largest_n_with_both_baselines():
+    loaded = load_file(FILE)
+    df = loaded.frame
+    no_base = (df["family"] == tr.FAMILY) & (df["builder"] == "homework_bvh")
+    df = df[~(no_base & (df["scene"] == "uniform") & (df["n"] == 10000))
+            & ~(no_base & (df["scene"] == "ground"))]
+    judged = tr.judged(tr.table(df, loaded.registries.scene_families))
+    assert set(judged) == {"uniform", "clustered", "mixed_radii"}
+    assert set(judged["uniform"]["n"]) == {1000} and set(judged["clustered"]["n"]) == {10000}

@@ -8,6 +8,7 @@
 #include <optional>
 #include <sstream>
 #include <string_view>
+#include <utility>
 
 #include "bvhlab/io/json.h"
 #include "cli/exit_code.h"
@@ -92,8 +93,9 @@ ExperimentArgs::ExperimentArgs(int argc, char** argv)
   options_.flag("version", "print the version, commit, compiler and flags, and stop");
 }
 
-const std::string& ExperimentArgs::declare(const std::string& name, const std::string& help) {
-  options_.value(name, "", "LIST", help);
+const std::string& ExperimentArgs::declare(const std::string& name, const std::string& help,
+                                           const std::string& value_name) {
+  options_.value(name, "", value_name, help);
   if (!help_) or_exit([&] { options_.parse_declared(args_); });
   return options_.text(name);
 }
@@ -101,12 +103,20 @@ const std::string& ExperimentArgs::declare(const std::string& name, const std::s
 std::vector<uint64_t> ExperimentArgs::integers(const std::string& name,
                                                std::vector<uint64_t> fallback, uint64_t lo,
                                                uint64_t hi) {
+  return read_integers(name, std::move(fallback), lo, hi, false);
+}
+
+std::vector<uint64_t> ExperimentArgs::read_integers(const std::string& name,
+                                                    std::vector<uint64_t> fallback, uint64_t lo,
+                                                    uint64_t hi, bool one) {
   std::vector<std::string> shown;
   for (uint64_t x : fallback) shown.push_back(x == UINT64_MAX ? "no limit" : std::to_string(x));
   const std::string& text =
-      declare(name, "whole numbers from " + std::to_string(lo) + " to " +
-                        (hi == UINT64_MAX ? std::string("any") : std::to_string(hi)) +
-                        " (default " + joined(shown) + ")");
+      declare(name,
+              (one ? "a whole number from " : "whole numbers from ") + std::to_string(lo) + " to " +
+                  (hi == UINT64_MAX ? std::string("any") : std::to_string(hi)) + " (default " +
+                  joined(shown) + ")",
+              one ? "N" : "LIST");
   std::vector<std::string>& used = used_.emplace_back(name, std::vector<std::string>{}).second;
   if (!options_.given(name)) {
     for (uint64_t x : fallback) used.push_back(std::to_string(x));
@@ -127,7 +137,7 @@ std::vector<uint64_t> ExperimentArgs::integers(const std::string& name,
 
 uint64_t ExperimentArgs::integer(const std::string& name, uint64_t fallback, uint64_t lo,
                                  uint64_t hi) {
-  const std::vector<uint64_t> values = integers(name, {fallback}, lo, hi);
+  const std::vector<uint64_t> values = read_integers(name, {fallback}, lo, hi, true);
   if (values.size() != 1)
     usage_error("--" + name + " takes one whole number, not " + std::to_string(values.size()));
   return values.front();

@@ -40,7 +40,11 @@ class ExperimentArgs {
 
  private:
   /* Declares --name and returns its text, "" if not given. */
-  const std::string& declare(const std::string& name, const std::string& help);
+  const std::string& declare(const std::string& name, const std::string& help,
+                             const std::string& value_name = "LIST");
+  /* integers() or, with `one`, integer()'s list, each declared with its own help. */
+  std::vector<uint64_t> read_integers(const std::string& name, std::vector<uint64_t> fallback,
+                                      uint64_t lo, uint64_t hi, bool one);
 
   cli::Options options_;
   std::vector<std::string> args_;  // the experiment's flags, Google Benchmark's taken out

@@ -3,21 +3,41 @@
 #include <cstdio>
 #include <cstdlib>
 #include <span>
+#include <stdexcept>
+#include <string>
 
+#include "args.h"
 #include "bvhlab/trace/diffuse.h"
 #include "bvhlab/trace/frame_diff.h"
 #include "bvhlab/trace/trace.h"
 #include "cli/exit_code.h"
 
 namespace bvhlab::bench {
+namespace {
+
+bool same_sphere(const Sphere& a, const Sphere& b) {
+  return a.center.x == b.center.x && a.center.y == b.center.y && a.center.z == b.center.z &&
+         a.radius == b.radius;
+}
+
+}  // namespace
 
 DiffuseWorkload diffuse_workload(const Prepared& homework, uint64_t n, std::string_view family,
                                  uint64_t spp, uint64_t row_stride) {
   DiffuseWorkload w;
   w.spp = spp, w.row_stride = row_stride;
   const std::span<const Hit> image = reference_image(n, family).hits;
+  for (const Hit& h : image)
+    if (h.prim != kNoHit &&
+        (h.leaf >= homework.leaf_spheres.size() ||
+         !same_sphere(homework.leaf_spheres[h.leaf], homework.scene.spheres[h.prim])))
+      throw std::logic_error("diffuse workload: the reference image's leaves are another tree's");
   w.rays = diffuse_rays(homework.leaf_spheres, Camera{}, image, int(spp), int(row_stride));
+  if (w.rays.empty())
+    usage_error("--row_stride " + std::to_string(row_stride) + " keeps no hit pixel at N=" +
+                std::to_string(n) + ", scene " + std::string(family) + ": no diffuse ray to time");
   w.nearest.resize(w.rays.size());
+  // On two threads: the reference's answers are the same on any.
   traversal_named("recursive").trace(homework.view(), w.rays, Query::closest, w.nearest, 2);
   w.image_rays = double(hit_pixels(image)) * double(spp);
   return w;

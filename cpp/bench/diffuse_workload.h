@@ -20,12 +20,16 @@ struct DiffuseWorkload {
   double image_rays = 0;    /* of the whole image: spp a hit pixel */
 };
 
-/* From the reference image of scene_of(n, family), traced by `homework` (that scene's tree). */
+/* From the reference image of scene_of(n, family), whose hits name the leaves of the default
+   homework tree: `homework` must be that tree (prepare(n, "homework", {}, family)), which is
+   checked. A usage error when the rows kept hold no hit pixel. */
 DiffuseWorkload diffuse_workload(const Prepared& homework, uint64_t n, std::string_view family,
                                  uint64_t spp, uint64_t row_stride = 1);
 
 /* Exits with status 3 unless the traversal on `threads` threads gives the reference's nearest
-   hit to every ray, sphere and t bit for bit: a line that answers otherwise is never timed. */
+   hit to every ray, sphere and t bit for bit: a line that answers otherwise is never timed.
+   Every traversal answers alike on any thread count (the registry tests), so a check on two
+   threads vouches for a timing on one, in half the time. */
 void require_nearest_hits(const std::string& variant, const DiffuseWorkload& w,
                           const TreeView& tree, const Traversal& traversal, int threads);
 

@@ -116,7 +116,7 @@ TEST(DiffuseRays, ARowSampleIsTheWholeImagesRaysOfThoseRows) {
                std::invalid_argument);
 }
 
-TEST(DiffuseRays, TheOffsetIsTheIssuesButForASphereWhoseCoordinatesFloatCannotResolveIt) {
+TEST(DiffuseRays, TheOffsetIsAThousandthOfTheRadiusButAtLeastAFewFloatSpacings) {
   for (const uint64_t n : {1000ull, 1000000ull, 1000000000ull}) {
     const float r = uniform_radius(n);
     EXPECT_EQ(origin_offset({{0.99f, 0.5f, 0.999f}, r}, r), 1e-3f * r) << n;

@@ -6,7 +6,7 @@
 // of one image. The analysis turns the two into break-even: how many images (samples per pixel) pay
 // for the better build. And the render the homework calls "realistic": after the primary image,
 // spp diffuse rays from every hit pixel (trace/diffuse.h), their nearest hits by the same
-// traversals. A 64-spp render of the homework tree takes tens of seconds, so the rays timed are
+// traversals. A 64-spp render of the homework tree takes 7-9 s at 10^6, so the rays timed are
 // those of every row_stride-th row (the very rays the whole render has there); the analysis
 // scales their time by the whole render's ray count. Every trace is checked first: the image
 // pixel by pixel, the diffuse rays' nearest hits bit for bit against the homework tree's
@@ -107,7 +107,7 @@ void register_all(ExperimentArgs& args) {
   for (const BvhBuilderInfo& b : bvh_builders()) every_builder.emplace_back(b.name);
   const auto families = args.words("scenes", every_family);
   const auto names = args.words("builders", every_builder);
-  // The homework's "more samples per pixel", at the realistic bound the analysis takes.
+  // The homework's "more than one sample per pixel": by default as many as a realistic image takes.
   const uint64_t spp = args.integer("spp", 64, 1, 1024);
   const uint64_t row_stride = args.integer("row_stride", 16, 1, Camera{}.height);
   args.reject_unused();

@@ -28,7 +28,9 @@ void register_all(ExperimentArgs& args) {
     auto sah = std::make_shared<PreparedBvh>(prepare_bvh(n, bvh_builder_named("sah_binned")));
     auto diffuse =
         std::make_shared<const DiffuseWorkload>(diffuse_workload(*one, n, "uniform", spp));
+    // keep: the tree's owner, for as long as its benchmark may run.
     const auto add_secondary = [&](const std::string& builder, const TreeView& tree,
+                                   const std::shared_ptr<const void>& keep,
                                    const Traversal& traversal, uint64_t t) {
       const std::string line = builder + "/" + std::string(traversal.name);
       require_nearest_hits(line + " on " + std::to_string(t) + " threads", *diffuse, tree,
@@ -39,7 +41,7 @@ void register_all(ExperimentArgs& args) {
                                                 {"spp", std::to_string(spp)},
                                                 {"threads", std::to_string(t)},
                                                 {"n", std::to_string(n)}}),
-                    [diffuse, one, sah, tree, &traversal, t](benchmark::State& state) {
+                    [diffuse, keep, tree, &traversal, t](benchmark::State& state) {
                       time_rays(state, tree, traversal, diffuse->rays, Query::closest, int(t));
                     })
           ->UseRealTime()
@@ -75,7 +77,7 @@ void register_all(ExperimentArgs& args) {
                       })
             ->UseRealTime()
             ->Unit(benchmark::kMillisecond);
-        add_secondary("homework", one->view(), traversal, t);
+        add_secondary("homework", one->view(), one, traversal, t);
       }
       const std::string packet_name(packets.name);
       require_reference_image(
@@ -91,7 +93,7 @@ void register_all(ExperimentArgs& args) {
                     })
           ->UseRealTime()
           ->Unit(benchmark::kMillisecond);
-      add_secondary("sah_binned", sah->view(), packets, t);
+      add_secondary("sah_binned", sah->view(), sah, packets, t);
     }
   }
 }

@@ -66,8 +66,9 @@ def test_embree_goals_met_missed_or_not_measured():
                & ~big["config"].str.startswith("embree")]
     fastest = same.loc[same["ratio"].idxmin()]
     assert "packet16" in fastest.config and got[0].value == pytest.approx(fastest.ratio)
-    assert got[0].status == (goals.MET if fastest.ratio_hi <= 0.8 else
-                             goals.MISSED if fastest.ratio_lo > 0.8 else goals.UNDECIDED)
+    limit = table_embree.TRACE_GOAL
+    assert got[0].status == (goals.MET if fastest.ratio_hi <= limit else
+                             goals.MISSED if fastest.ratio_lo > limit else goals.UNDECIDED)
     best = got[3]  # sah_sweep's build, timed in Embree's run, so no cross-run caveat
     assert best.status in (goals.MET, goals.MISSED, goals.UNDECIDED) and "different runs" not in best.note
     no_bvh = _frame("embree")

@@ -130,6 +130,9 @@ def _largest(t: pd.DataFrame, what: str, pick) -> str:
         f"Not in this run; at the largest N measured ({fmt.count(n)}): {fmt.ratio_ci(e.value, e.lo, e.hi)}."
 
 
+TRACE_GOAL = 0.6  # bvhlab's fastest primary trace, at most this much of Embree's fastest
+
+
 def goals_of(t: pd.DataFrame) -> list[goals.Goal]:
     """The speed goals against Embree, from table(): from rows of Embree's own run where it
     has them (the goals ask for both side by side in one run), else from modern_trees'."""
@@ -141,8 +144,9 @@ def goals_of(t: pd.DataFrame) -> list[goals.Goal]:
         note = "" if not rows.empty else _largest(t, "trace", bvh)
         if not rows.empty and (rows["source"] != NAME).all():
             note = f"From {MODERN}.json, another run than Embree's."
-        out.append(goals.check(f"bvhlab's fastest trace <= 0.8x Embree's fastest single-thread "
-                               f"trace at N = {fmt.count(n)}", _est(rows), 0.8, note=note))
+        out.append(goals.check(f"bvhlab's fastest trace <= {TRACE_GOAL}x Embree's fastest "
+                               f"single-thread trace at N = {fmt.count(n)}", _est(rows),
+                               TRACE_GOAL, note=note))
     hw = lambda s: s[s["config"] == "homework"]  # noqa: E731
     rows = hw(t[(t["what"] == "build") & (t["n"] == 10**6)])
     out.append(goals.check("homework build at N = 1,000,000 <= 0.5x Embree's build", _est(rows),

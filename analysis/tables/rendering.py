@@ -35,9 +35,10 @@ def _parts(at: pd.DataFrame) -> dict[str, tuple[str, pd.Series, pd.Series, pd.Se
         s = g[g["family"] == FAMILY]
         if b.empty or t.empty or s.empty:
             continue
-        if s["traversal"].nunique() > 1 or g.loc[g["family"] == "BM_Trace", "traversal"].nunique() > 1:
-            raise ValueError(f"{builder}: one traversal a tree, each part timed once, is what a "
-                             "render total adds up")
+        traversals = g.loc[g["family"].isin(["BM_Trace", FAMILY]), "traversal"]
+        if traversals.nunique() > 1:
+            raise ValueError(f"{builder}: traced by {', '.join(sorted(set(traversals)))}; a "
+                             "render total adds up one traversal's image and diffuse rays")
         scale = float(s["image_rays"].iloc[0]) / float(s["rays"].iloc[0])
         out[str(builder)] = (str(s["traversal"].iloc[0]), b, t, s["seconds"] * scale)
     return out

@@ -87,3 +87,12 @@ def test_a_family_is_judged_at_its_largest_n_with_both_baselines():
     judged = tr.judged(tr.table(df, loaded.registries.scene_families))
     assert set(judged) == {"uniform", "clustered", "mixed_radii"}
     assert set(judged["uniform"]["n"]) == {1000} and set(judged["clustered"]["n"]) == {10000}
+
+
+def test_a_tree_traced_two_ways_is_refused():
+    loaded = load_file(FILE)
+    df = loaded.frame.copy()
+    odd = (df["family"] == tr.FAMILY) & (df["builder"] == "lbvh") & (df["scene"] == "uniform")
+    df.loc[odd, "traversal"] = "stack"
+    with pytest.raises(ValueError, match="lbvh: traced by packet16_avx512, stack"):
+        tr.table(df, loaded.registries.scene_families)

@@ -27,10 +27,10 @@ DiffuseWorkload diffuse_workload(const Prepared& homework, uint64_t n, std::stri
   DiffuseWorkload w;
   w.spp = spp, w.row_stride = row_stride;
   const std::span<const Hit> image = reference_image(n, family).hits;
+  const std::span<const Sphere> spheres = scene_of(n, family).spheres;
   for (const Hit& h : image)
-    if (h.prim != kNoHit &&
-        (h.leaf >= homework.leaf_spheres.size() ||
-         !same_sphere(homework.leaf_spheres[h.leaf], homework.scene.spheres[h.prim])))
+    if (h.prim != kNoHit && (h.prim >= spheres.size() || h.leaf >= homework.leaf_spheres.size() ||
+                             !same_sphere(homework.leaf_spheres[h.leaf], spheres[h.prim])))
       throw std::logic_error("diffuse workload: the reference image's leaves are another tree's");
   w.rays = diffuse_rays(homework.leaf_spheres, Camera{}, image, int(spp), int(row_stride));
   if (w.rays.empty())

@@ -6,7 +6,7 @@
 // of one image. The analysis turns the two into break-even: how many images (samples per pixel) pay
 // for the better build. And the render the homework calls "realistic": after the primary image,
 // spp diffuse rays from every hit pixel (trace/diffuse.h), their nearest hits by the same
-// traversals. A 64-spp render of the homework tree takes 7-9 s at 10^6, so the rays timed are
+// traversals. A 64-spp render of the homework tree takes seconds at 10^6, so the rays timed are
 // those of every row_stride-th row (the very rays the whole render has there); the analysis
 // scales their time by the whole render's ray count. Every trace is checked first: the image
 // pixel by pixel, the diffuse rays' nearest hits bit for bit against the homework tree's

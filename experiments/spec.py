@@ -101,8 +101,8 @@ ARGS_KEY = "bvhlab_args"
 
 def recorded_args(context: dict, profile_args: dict) -> dict[str, list[str]]:
     """The flags a results file's binary recorded it ran with (`bvhlab_args`: defaults included);
-    raises ExperimentError when they are missing, malformed or not the profile's `args`: such a
-    file was measured for another grid than the one it is read for."""
+    raises StaleResults when they are missing or not the profile's `args` (such a file was
+    measured for another grid than the one it is read for), ExperimentError when malformed."""
     if ARGS_KEY not in context:
         raise StaleResults(f"context lacks {ARGS_KEY} (written before runs recorded their "
                            "arguments: measure it again)")

@@ -21,17 +21,19 @@ def _smaller(a: float, b: float) -> bool:
 
 
 def _claim_i_measured(frames: Frames, scene_families: tuple[str, ...]) -> Claim | None:
-    """(i) in every family at its largest N and against both baselines, the better tree of the
-    smallest render total: supported only when every comparison says so, and every family with
-    a render was judged. The family of intervals counts every better tree's comparisons, as the
-    best is chosen on the same data."""
+    """(i) in every family at its largest N with both baselines rendered, against each, the
+    better tree of the smallest render total: supported only when every comparison says so and
+    every family with a render was judged. The family of intervals counts every better tree's
+    comparisons, as the best is chosen on the same data."""
     sf = frames.get("scene_families")
     if sf is None or not (sf["family"] == tr.FAMILY).any():
         return None
-    candidates = tr.judged(tr.table(sf, scene_families))
-    k = sum(len(at) for at in candidates.values()) * len(tr.BASELINES)
+    first = tr.table(sf, scene_families)
+    k = sum(len(at) for at in tr.judged(first).values()) * len(tr.BASELINES)
     if not k:
-        return None
+        return Claim("i", HYPOTHESES["i"], stats.INCONCLUSIVE, "–", math.nan, math.nan,
+                     math.nan, f"The render was measured, but {tr.unjudged_text(first)}.",
+                     ("scene_families",), margin=margins.I.text)
     level = stats.bonferroni(k)
     t = tr.table(sf, scene_families, level)
     per, parts, shown = [], [], None
@@ -42,16 +44,16 @@ def _claim_i_measured(frames: Frames, scene_families: tuple[str, ...]) -> Claim 
                 shown = (base, b)
         parts.append(f"{scene} (N = {fmt.count(b['n'])}, {b['builder']} by {b['traversal']}): "
                      + ", ".join(tr.over_text(b, base) for base in tr.BASELINES))
-    unjudged = [s for s in dict.fromkeys(t["scene"]) if s not in candidates]
-    if unjudged:
+    if (unjudged := tr.unjudged_text(t)) is not None:
         per.append(stats.INCONCLUSIVE)
-        parts.append(f"not judged, without a render of both baselines: {', '.join(unjudged)}")
+        parts.append(unjudged)
     base, r = shown
     sentence = (f"A render of {r['spp']} diffuse rays a hit pixel after the primary image, cold "
                 "build included, each tree at its fastest traversal: the homework tree's total "
                 "over the better tree's of the smallest, against the homework tree at its own "
                 f"traversal ({tr.BASELINE}) and laid out as a BVH at the same traversal as the "
-                f"others ({tr.SAME_TRAVERSAL_BASELINE}), at each family's largest N — "
+                f"others ({tr.SAME_TRAVERSAL_BASELINE}), at each family's largest N with both "
+                "rendered — "
                 + "; ".join(parts) + f" ({family_text(k)}, every better tree's; "
                 f"{tr.sample_text(r)}).")
     return Claim("i", HYPOTHESES["i"], stats.combine(per),

@@ -40,7 +40,8 @@ def compose(inp: Inputs) -> Part:
                    "below comes from a results file listed in section 6, except the homework's own "
                    "table.", ""])
     for section in (method(inp), homework_section(inp), experiments(inp, claims),
-                    claims_section(claims, replicate, folder, inp.replicate_stale), replication_section(inp),
+                    claims_section(claims, replicate, folder, inp.replicate_stale),
+                    replication_section(inp),
                     threats_section(inp), images_section(inp), provenance(inp)):
         report.extend(section)
     return report

@@ -105,6 +105,22 @@ def _confirm(results: Path, machine: str, profile: str,
         return None, [f"{e}; the confirmation run is left out"]
 
 
+def _replicate(results: Path, machine: str, profile: str, grids: Path
+               ) -> tuple[MachineResults | None, Loaded | None, list[str], str | None]:
+    """The replicate and its whole-process times; none of it, and why, when any of its files was
+    measured for other experiment files than these."""
+    try:
+        replicate = load_replicate(results, machine, profile, grids)
+        if replicate is None:
+            return None, None, [], None
+        again, skipped = _process_times(
+            paths.replicate_dir(results, machine, profile) / f"{paths.PROCESS_TIMES}.json",
+            profile, grids)
+        return replicate, again, skipped, None
+    except StaleError as e:
+        return None, None, [], str(e)
+
+
 def load_inputs(results: Path, machine: str, asked: str, profile: str, out: Path,
                 images: Path, grids: Path = paths.EXPERIMENTS) -> Inputs:
     """Loads everything first, so a LoadError stops the report before anything is written."""
@@ -112,15 +128,11 @@ def load_inputs(results: Path, machine: str, asked: str, profile: str, out: Path
     others = {m: r for m, r in load_all_machines(results, profile, grids).items() if m != machine}
     process, process_skipped = _process_times(
         paths.process_times_file(results, machine, profile), profile, grids)
-    try:
-        replicate, stale = load_replicate(results, machine, profile, grids), None
-    except StaleError as e:
-        replicate, stale = None, str(e)
-    again, again_skipped = (None, []) if replicate is None else _process_times(
-        paths.replicate_dir(results, machine, profile) / f"{paths.PROCESS_TIMES}.json", profile,
-        grids)
+    replicate, again, again_skipped, stale = _replicate(results, machine, profile, grids)
     confirm, confirm_skipped = _confirm(results, machine, profile, grids)
+    stale_skipped = () if stale is None else (f"{stale}; the replicate is left out",)
     skipped = (*ours.skipped, *process_skipped, *(replicate.skipped if replicate else ()),
+               *stale_skipped,
                *again_skipped, *confirm_skipped, *(s for r in others.values() for s in r.skipped))
     files = tuple(sorted(p.name for p in images.glob("*.png"))) if images.is_dir() else ()
     return Inputs(results=results, machine=machine, asked=asked, profile=profile, ours=ours,

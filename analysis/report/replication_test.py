@@ -123,6 +123,22 @@ def test_a_replicate_measured_otherwise_is_left_out_and_named(tmp_path):
     assert "Not compared: the replicate there was measured otherwise" in md
 
 
+def test_a_replicate_of_whole_processes_measured_otherwise_is_left_out_too(tmp_path, capsys):
+    results = tmp_path / "results"
+    shutil.copytree(RESULTS, results)
+    folder = make_replicate(results, 1.0)
+    path = folder / "process_times.json"
+    data = json.loads(path.read_text())
+    args = json.loads(data["context"]["bvhlab_args"])
+    args["spheres"] = args["spheres"][:-1]
+    data["context"]["bvhlab_args"] = json.dumps(args)
+    path.write_text(json.dumps(data))
+    md = _report(results, tmp_path / "out")
+    assert f"*No replicate*: `{folder}/` holds a run measured otherwise" in md
+    assert "process_times.json" in md.split("*No replicate*")[1].split("\n")[0]
+    assert "the replicate is left out" in capsys.readouterr().err
+
+
 def test_provenance_lists_the_replicate_files(slower):
     prov = slower["md"].split("## 6. Provenance")[1]
     folder = slower["results"] / "vm" / "quick" / "replicate"

@@ -185,8 +185,21 @@ def test_claim_i_names_a_family_it_could_not_judge():
                   & (fast["scene"] == "ground"))]
     c = claim_i({"scene_families": fast}, loaded.registries)
     assert c.verdict == "inconclusive", c.sentence
-    assert "not judged, without a render of both baselines: ground" in c.sentence
+    assert "not judged: ground (no N with both baselines rendered)" in c.sentence
     assert "Bonferroni over 12 comparisons" in c.sentence  # 3 families, 2 better trees, 2 bases
+
+
+def test_claim_i_with_no_family_judged_says_why():
+    loaded = _loaded("scene_families")
+    sf = loaded.frame
+    no_base = sf[~((sf["family"] == "BM_Secondary") & (sf["builder"] == "homework_bvh"))]
+    c = claim_i({"scene_families": no_base}, loaded.registries)
+    assert c.verdict == "inconclusive" and c.sentence.startswith("The render was measured, but ")
+    assert "uniform (no N with both baselines rendered)" in c.sentence
+    alone = sf[~((sf["family"] == "BM_Secondary") & ~sf["builder"].map(
+        table_break_even.is_homework_tree))]
+    assert "(no better tree rendered)" in claim_i({"scene_families": alone},
+                                                  loaded.registries).sentence
 
 
 def test_claim_i_needs_the_render_with_secondary_rays():

@@ -37,8 +37,9 @@ def _parts(at: pd.DataFrame) -> dict[str, tuple[str, pd.Series, pd.Series, pd.Se
             continue
         traversals = g.loc[g["family"].isin(["BM_Trace", FAMILY]), "traversal"]
         if traversals.nunique() > 1:
-            raise ValueError(f"{builder}: traced by {', '.join(sorted(set(traversals)))}; a "
-                             "render total adds up one traversal's image and diffuse rays")
+            raise ValueError(f"{builder}, {g['scene'].iloc[0]}, N = {g['n'].iloc[0]}: traced by "
+                             f"{', '.join(sorted(set(traversals)))}; a render total adds up one "
+                             "traversal's image and diffuse rays")
         scale = float(s["image_rays"].iloc[0]) / float(s["rays"].iloc[0])
         out[str(builder)] = (str(s["traversal"].iloc[0]), b, t, s["seconds"] * scale)
     return out
@@ -94,6 +95,21 @@ def judged(t: pd.DataFrame) -> dict[str, pd.DataFrame]:
     return out
 
 
+def unjudged_text(t: pd.DataFrame) -> str | None:
+    """The families judged() leaves out and why, or None when it leaves none out."""
+    judged_ = judged(t)
+    why = []
+    for scene in dict.fromkeys(t["scene"]):
+        if scene in judged_:
+            continue
+        at = t[t["scene"] == scene]
+        if not at["builder"].map(is_homework_tree).all():
+            why.append(f"{scene} (no N with both baselines rendered)")
+        else:
+            why.append(f"{scene} (no better tree rendered)")
+    return f"not judged: {', '.join(why)}" if why else None
+
+
 def best_better(t: pd.DataFrame) -> dict[str, pd.Series]:
     """Each judged family's better tree of the smallest render total."""
     return {scene: at.loc[at["total"].idxmin()] for scene, at in judged(t).items()}
@@ -135,7 +151,9 @@ def verdict(t: pd.DataFrame) -> str:
         return "No render with secondary rays was measured."
     parts = [f"{scene}: " + ", ".join(over_text(r, b) for b in BASELINES)
              for scene, r in best_better(t).items()]
+    parts += [u] if (u := unjudged_text(t)) else []
     r0 = t.iloc[0]
-    return (f"At each family's largest N, the render (cold build, primary image, {r0['spp']} "
+    return (f"At each family's largest N with both baselines rendered, the render (cold build, "
+            f"primary image, {r0['spp']} "
             "diffuse rays a hit pixel) with the homework tree over the render with the better "
             "tree of the smallest total: " + "; ".join(parts) + f" ({sample_text(r0)}).")

@@ -94,5 +94,6 @@ def test_a_tree_traced_two_ways_is_refused():
     df = loaded.frame.copy()
     odd = (df["family"] == tr.FAMILY) & (df["builder"] == "lbvh") & (df["scene"] == "uniform")
     df.loc[odd, "traversal"] = "stack"
-    with pytest.raises(ValueError, match="lbvh: traced by packet16_avx512, stack"):
+    with pytest.raises(ValueError,
+                       match="lbvh, uniform, N = 1000: traced by packet16_avx512, stack"):
         tr.table(df, loaded.registries.scene_families)

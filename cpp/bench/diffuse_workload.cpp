@@ -3,7 +3,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <span>
-#include <stdexcept>
 #include <string>
 
 #include "args.h"
@@ -31,7 +30,8 @@ DiffuseWorkload diffuse_workload(const Prepared& homework, uint64_t n, std::stri
   for (const Hit& h : image)
     if (h.prim != kNoHit && (h.prim >= spheres.size() || h.leaf >= homework.leaf_spheres.size() ||
                              !same_sphere(homework.leaf_spheres[h.leaf], spheres[h.prim])))
-      throw std::logic_error("diffuse workload: the reference image's leaves are another tree's");
+      usage_error("the diffuse rays at N=" + std::to_string(n) + ", scene " + std::string(family) +
+                  " were asked of another tree than the reference image's");
   w.rays = diffuse_rays(homework.leaf_spheres, Camera{}, image, int(spp), int(row_stride));
   if (w.rays.empty())
     usage_error("--row_stride " + std::to_string(row_stride) + " keeps no hit pixel at N=" +

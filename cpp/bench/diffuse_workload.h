@@ -21,8 +21,8 @@ struct DiffuseWorkload {
 };
 
 /* From the reference image of scene_of(n, family), whose hits name the leaves of the default
-   homework tree: `homework` must be that tree (prepare(n, "homework", {}, family)), which is
-   checked. A usage error when the rows kept hold no hit pixel. */
+   homework tree: `homework` must be that tree (prepare(n, "homework", {}, family)). A usage
+   error, exit status 2, when it is not, or when the rows kept hold no hit pixel. */
 DiffuseWorkload diffuse_workload(const Prepared& homework, uint64_t n, std::string_view family,
                                  uint64_t spp, uint64_t row_stride = 1);
 

@@ -16,7 +16,8 @@
 
 namespace bvhlab::bench {
 
-/* A scene, a tree over it and the leaf-ordered spheres the traversals read. */
+/* A tree over a scene and the leaf-ordered spheres the traversals read. The spheres in scene
+   order are scene_of's: `scene` keeps only the seed. */
 struct Prepared {
   Scene scene;
   CompleteTree tree;

@@ -19,10 +19,10 @@
 #include <string>
 #include <vector>
 
+#include "bench/diffuse_workload.h"
 #include "bench/harness.h"
 #include "bench/timed.h"
 #include "bvhlab/bvh/wide/wide_bvh.h"
-#include "bvhlab/trace/diffuse.h"
 #include "bvhlab/trace/frame_diff.h"
 #include "bvhlab/trace/trace.h"
 #include "cli/exit_code.h"
@@ -35,10 +35,15 @@ constexpr double kEmbreeAgreement = 0.999;
 // Embree's own sphere test rounds otherwise than bvhlab's: t within 1e-4, relative above t = 1.
 constexpr HitTolerance kEmbreeT{1e-4, 1e-4};
 
-/* The rays of one (n, spp) and the reference's answers to them. */
+/* The rays of one (n, spp), the reference's nearest hits to them (diffuse_workload.h) and its
+   answers for occlusion. */
 struct Workload {
-  std::vector<Ray> rays;
-  std::vector<Hit> answers[2]; /* by Query */
+  DiffuseWorkload diffuse;
+  std::vector<Hit> occluded;
+  const std::vector<Ray>& rays() const { return diffuse.rays; }
+  const std::vector<Hit>& answers(Query q) const {
+    return q == Query::any ? occluded : diffuse.nearest;
+  }
 };
 
 /* One structure, kept alive for its benchmarks. */
@@ -62,8 +67,7 @@ double agreement(std::span<const Hit> want, std::span<const Hit> got, Query quer
 /* Exits with status 3 unless the line answers the workload as required (see the top). */
 double require_answers(const std::string& variant, const Workload& w, Query query,
                        std::span<const Hit> got, bool embree) {
-  const double share =
-      agreement(w.answers[int(query)], got, query, embree ? kEmbreeT : HitTolerance{});
+  const double share = agreement(w.answers(query), got, query, embree ? kEmbreeT : HitTolerance{});
   const double required = embree ? kEmbreeAgreement : 1.0;
   if (share >= required) return share;
   std::fprintf(stderr,
@@ -77,18 +81,18 @@ void add_line(uint64_t n, uint64_t spp, const std::shared_ptr<const Workload>& w
               const Structure& s, const Traversal& t, const std::vector<uint64_t>& thread_counts) {
   const bool embree = t.tree == TreeKind::embree;
   for (const Query query : kQueries) {
-    std::vector<Hit> got(w->rays.size());
-    t.trace(s.tree, w->rays, query, got, 1);
+    std::vector<Hit> got(w->rays().size());
+    t.trace(s.tree, w->rays(), query, got, 1);
     const std::string variant = s.builder + "/" + std::string(t.name);
     const double share = require_answers(variant, *w, query, got, embree);
     double box_tests = std::nan("");
     if (t.counts()) {
-      std::vector<TraversalStats> stats(w->rays.size());
-      t.trace_counted(s.tree, w->rays, query, got, stats, 1);
+      std::vector<TraversalStats> stats(w->rays().size());
+      t.trace_counted(s.tree, w->rays(), query, got, stats, 1);
       require_answers(variant + " counted", *w, query, got, embree);
       uint64_t sum = 0;
       for (const TraversalStats& st : stats) sum += st.box_tests;
-      box_tests = double(sum) / double(w->rays.size());
+      box_tests = double(sum) / double(w->rays().size());
     }
     const double hits = double(hit_pixels(got));
     for (const uint64_t threads : thread_counts) {
@@ -105,7 +109,7 @@ void add_line(uint64_t n, uint64_t spp, const std::shared_ptr<const Workload>& w
                                                       {"n", std::to_string(n)}});
       add_benchmark(name,
                     [w, s, &t, query, threads, share, box_tests, hits](benchmark::State& state) {
-                      time_rays(state, s.tree, t, w->rays, query, int(threads));
+                      time_rays(state, s.tree, t, w->rays(), query, int(threads));
                       state.counters["agreement"] = share;
                       state.counters["hits"] = hits;
                       if (!std::isnan(box_tests)) state.counters["box_tests_per_ray"] = box_tests;
@@ -140,7 +144,6 @@ void register_all(ExperimentArgs& args) {
     progress("N = " + std::to_string(n) + ": the homework tree, its image and the structures");
     const Scene& scene = scene_of(n);
     auto homework = std::make_shared<Prepared>(prepare(n, "homework"));
-    const Frame& image = reference_image(n);
     std::vector<Structure> structures;
     if (n <= homework_max_spheres)
       structures.push_back({"homework", "1", homework->view(), homework});
@@ -163,11 +166,9 @@ void register_all(ExperimentArgs& args) {
       progress("N = " + std::to_string(n) + ", spp = " + std::to_string(spp) +
                ": the diffuse rays and the reference's answers");
       auto w = std::make_shared<Workload>();
-      w->rays = diffuse_rays(homework->leaf_spheres, Camera{}, image.hits, int(spp));
-      for (const Query q : kQueries) {
-        w->answers[int(q)].resize(w->rays.size());
-        reference.trace(homework->view(), w->rays, q, w->answers[int(q)], 2);
-      }
+      w->diffuse = diffuse_workload(*homework, n, "uniform", spp);
+      w->occluded.resize(w->rays().size());
+      reference.trace(homework->view(), w->rays(), Query::any, w->occluded, 2);
       for (const Structure& s : structures) {
         progress("N = " + std::to_string(n) + ", spp = " + std::to_string(spp) + ": " + s.builder +
                  (s.leaf.empty() ? "" : " leaf " + s.leaf) + ", every traversal");

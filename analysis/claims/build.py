@@ -49,12 +49,12 @@ def claim_a(frames: Frames) -> Claim:
     if not res:
         return untested("a", exps, "Not tested: no N of the homework's range has both a cold "
                                    "build and a trace.")
-    verdict = stats.combine(v for _, _, v in res)
+    verdict = stats.every(v for _, _, v in res)
     level = stats.bonferroni(len(res))
     n, r, _ = res[-1]
     conclusion = {
         stats.SUPPORTED: "preprocessing dominates at every N the homework ran",
-        stats.REFUTED: "preprocessing does not dominate at any N the homework ran",
+        stats.REFUTED: "preprocessing does not dominate at every N the homework ran",
         stats.EQUIVALENT: "build and trace take the same time, within the margin, at every N "
                           "the homework ran",
         stats.INCONCLUSIVE: "not every N the homework ran is decided",
@@ -158,8 +158,8 @@ def claim_h(frames: Frames) -> Claim:
         r = stats.ratio_of_sums_ci(*[x.loc[x["n"] == n, "seconds"] for x in (lb, lt, hb, ht)],
                                    level=level)
         totals.append((n, r, stats.verdict(r.lo, r.hi, margins.H_TOTAL)))
-    v_trace = stats.combine(v for _, _, v in trace)
-    v_total = stats.combine(v for _, _, v in totals)
+    v_trace = stats.every(v for _, _, v in trace)
+    v_total = stats.every(v for _, _, v in totals)
     verdict = both(v_trace, v_total)
     n, t, _ = trace[-1]
     _, tot, _ = totals[-1]

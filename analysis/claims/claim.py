@@ -100,8 +100,8 @@ def per_n_ratios(variant: pd.DataFrame, baseline: pd.DataFrame, claimed: stats.C
 
 
 def both(first: str, second: str) -> str:
-    """A claim of two parts: refuted when either part is, else the two combined."""
-    return stats.REFUTED if stats.REFUTED in (first, second) else stats.combine([first, second])
+    """A claim of two parts: both must hold (stats.every)."""
+    return stats.every([first, second])
 
 
 @dataclass(frozen=True)
@@ -131,7 +131,7 @@ def compare(frames: Frames, key: str, experiment: str, family: str, field: str, 
     if not res:
         return untested(key, exps, f"Not tested: no N has both {variant} and {baseline}.")
     n, r, _ = res[-1]
-    return Comparison(res, stats.combine(v for _, _, v in res), n, r, stats.bonferroni(len(res)))
+    return Comparison(res, stats.every(v for _, _, v in res), n, r, stats.bonferroni(len(res)))
 
 
 def ns_where(results: list[Result], verdict: str) -> list[int]:

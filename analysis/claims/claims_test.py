@@ -57,6 +57,27 @@ def test_words_follow_the_numbers():
     assert "the opposite holds" in f.sentence and f.value > 1
 
 
+def _no_gain_at_the_largest_n(df: pd.DataFrame, traversal: str) -> pd.DataFrame:
+    at = (df["n"] == NS[-1]) & (df["traversal"] == traversal)
+    return df.assign(seconds=df["seconds"].where(~at, df["seconds"] / 0.9))
+
+
+def test_one_n_without_the_effect_refutes_a_claim_made_at_every_n():
+    df = _no_gain_at_the_largest_n(_trace("traversal", {"stack": 0.9, "recursive": 1.0}),
+                                   "stack")
+    f = claim_f({"traversal": df})
+    assert f.verdict == stats.REFUTED
+    assert "faster by the margin at N = 10,000" in f.sentence
+    assert "no difference beyond" in f.sentence
+
+
+def test_one_traversal_faster_at_every_n_is_enough_for_f():
+    df = _trace("traversal", {"stack": 0.9, "ordered_axis": 0.8, "recursive": 1.0})
+    f = claim_f({"traversal": _no_gain_at_the_largest_n(df, "stack")})
+    assert f.verdict == stats.SUPPORTED and "ordered_axis is faster" in f.sentence
+    assert "stack" in f.sentence and f.value == pytest.approx(0.8, rel=0.01)
+
+
 def test_processes_that_disagree_leave_it_inconclusive_whatever_the_repetitions():
     df = _trace("traversal", {"stack": 0.9, "recursive": 1.0}, reps=200, drift=0.3)
     assert claim_f({"traversal": df}).verdict == stats.INCONCLUSIVE

@@ -7,6 +7,8 @@ from __future__ import annotations
 
 import math
 
+import pandas as pd
+
 from analysis import stats
 from analysis.claims import margins
 from analysis.claims.claim import HYPOTHESES, Claim, Frames, by_n, family_text, untested
@@ -20,11 +22,20 @@ def _smaller(a: float, b: float) -> bool:
     return not math.isnan(a) and (math.isnan(b) or a < b)
 
 
+def _family_verdict(better: pd.DataFrame) -> str:
+    """One family: some better tree pays off many times over against both baselines: one tree
+    suffices to support it, every one must be ruled out to refute it."""
+    return stats.some(stats.every(stats.verdict(r[f"over_{base}_lo"], r[f"over_{base}_hi"],
+                                                margins.I) for base in tr.BASELINES)
+                      for _, r in better.iterrows())
+
+
 def _claim_i_measured(frames: Frames, scene_families: tuple[str, ...]) -> Claim | None:
     """(i) in every family at its largest N with both baselines rendered, against each, the
     better tree of the smallest render total: supported only when every comparison says so and
-    every family with a render was judged. The family of intervals counts every better tree's
-    comparisons, as the best is chosen on the same data."""
+    every family with a render was judged; refuted when in some family no better tree can. The
+    family of intervals counts every better tree's comparisons, as the best is chosen on the
+    same data."""
     sf = frames.get("scene_families")
     if sf is None or not (sf["family"] == tr.FAMILY).any():
         return None
@@ -37,9 +48,10 @@ def _claim_i_measured(frames: Frames, scene_families: tuple[str, ...]) -> Claim 
     level = stats.bonferroni(k)
     t = tr.table(sf, scene_families, level)
     per, parts, shown = [], [], None
+    better = tr.judged(t)
     for scene, b in tr.best_better(t).items():
+        per.append(_family_verdict(better[scene]))
         for base in tr.BASELINES:
-            per.append(stats.verdict(b[f"over_{base}_lo"], b[f"over_{base}_hi"], margins.I))
             if shown is None or _smaller(b[f"over_{base}"], shown[1][f"over_{shown[0]}"]):
                 shown = (base, b)
         parts.append(f"{scene} (N = {fmt.count(b['n'])}, {b['builder']} by {b['traversal']}): "
@@ -56,7 +68,7 @@ def _claim_i_measured(frames: Frames, scene_families: tuple[str, ...]) -> Claim 
                 "rendered — "
                 + "; ".join(parts) + f" ({family_text(k)}, every better tree's; "
                 f"{tr.sample_text(r)}).")
-    return Claim("i", HYPOTHESES["i"], stats.combine(per),
+    return Claim("i", HYPOTHESES["i"], stats.every(per),
                  f"{base} ÷ {r['builder']} render total, {r['scene']}, N = {fmt.count(r['n'])}",
                  r[f"over_{base}"], r[f"over_{base}_lo"], r[f"over_{base}_hi"], sentence,
                  ("scene_families",), margin=margins.I.text, level=level)

@@ -98,7 +98,7 @@ def claim_g(frames: Frames) -> Claim:
         v, words = _judged(p, tp.counters_at(df, p.n)["right_spine_aspect"])
         verdicts.append(v)
         parts.append(words)
-    verdict = stats.combine(verdicts)
+    verdict = stats.every(verdicts)
     perfect = {p.perfect: tp.counters_at(df, p.perfect)["right_spine_aspect"] for p in judged}
     shallow = [(p, tp.counters_at(df, 1 << p.k)["box_tests_per_ray"]) for p in judged]
     extra = [tp.counters_at(df, p.n)["box_tests_per_ray"] / b for p, b in shallow]

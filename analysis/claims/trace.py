@@ -7,8 +7,8 @@ from analysis import stats
 from analysis.load.homework import at_homework_image
 from analysis.claims import margins
 from analysis.claims.claim import (HYPOTHESES, Claim, Frames, Result, by_n, common_ns, compare,
-                                   family_text, missing, per_n_ratios, range_text, split_text,
-                                   untested)
+                                   family_text, missing, n_list, per_n_ratios, range_text,
+                                   split_text, untested)
 from analysis.tables.slab_micro import per_test
 from analysis.util import fmt
 
@@ -52,19 +52,19 @@ def claim_d(frames: Frames) -> Claim:
                                    "recursive/williams traces (measured before the in-situ "
                                    "ablation existed); a share from the micro-benchmark's cost "
                                    "per test is no bound and decides nothing." + _counts(frames))
-    verdict = stats.combine(v for _, _, v in res)
+    verdict = stats.every(v for _, _, v in res)
     n, share, _ = res[-1]
     at = by_n(frames, "slab_test", "BM_Trace", **ONCE)
     at = at[at["n"] == n]
     conclusion = {
         stats.SUPPORTED: "more than half at every N: the box test is the bottleneck",
-        stats.REFUTED: "at most half at every N: the rest of the traversal, its memory traffic "
-                       "and the sphere tests take the larger part",
+        stats.REFUTED: "at most half at some N: there the rest of the traversal, its memory "
+                       "traffic and the sphere tests take the larger part",
         stats.INCONCLUSIVE: "not every N is decided" if len(res) > 1
         else "the interval includes one half",
     }[verdict]
     detail = f" ({split_text(res, 'more than half', margins.D)})" \
-        if verdict == stats.INCONCLUSIVE and len(res) > 1 else ""
+        if len({v for _, _, v in res}) > 1 else ""
     spread = "" if len(res) == 1 else (
         f"from {fmt.percent(min(e.value for _, e, _ in res))} to "
         f"{fmt.percent(max(e.value for _, e, _ in res))} over N; ")
@@ -94,9 +94,11 @@ def claim_e(frames: Frames) -> Claim:
                 f"the time of Williams's at N = {fmt.count(c.n)} ({range_text(c.results)}; "
                 f"{family_text(len(c.results))}); "
                 f"{split_text(c.results, 'Williams is a little faster', margins.E)}.")
-    if c.verdict == stats.REFUTED and all(e.lo >= margins.E.high for _, e, _ in c.results):
-        sentence += (f" That is at least {fmt.ratio(margins.E.high)}: more than the homework's "
-                     "\"not by enough to get excited about\", which this contradicts.")
+    if c.verdict == stats.REFUTED and (over := [n for n, e, _ in c.results
+                                                if e.lo >= margins.E.high]):
+        sentence += (f" At N = {n_list(over)} that is at least {fmt.ratio(margins.E.high)}: more "
+                     "than the homework's \"not by enough to get excited about\", which this "
+                     "contradicts.")
     micro = per_test(frames["slab_test"])
     rates = sorted(set(micro["hit_rate"]))
     pairs = [tuple(micro.loc[(micro["slab"] == s) & (micro["hit_rate"] == h), "seconds_per_test"]
@@ -135,9 +137,9 @@ def claim_f(frames: Frames) -> Claim:
     level = stats.bonferroni(k)
     results = {t: per_n_ratios(rows[t], base, margins.F, level) for t in others}
     results = {t: r for t, r in results.items() if r}
-    per = {t: stats.combine(v for _, _, v in r) for t, r in results.items()}
+    per = {t: stats.every(v for _, _, v in r) for t, r in results.items()}
     faster = [t for t, v in per.items() if v == stats.SUPPORTED]
-    verdict = stats.SUPPORTED if faster else stats.combine(per.values())
+    verdict = stats.some(per.values())
     shown = min(faster, key=lambda t: results[t][-1][1].value) if faster else next(iter(results))
     parts = []
     for t, r in results.items():
@@ -149,11 +151,11 @@ def claim_f(frames: Frames) -> Claim:
     overall = {
         stats.SUPPORTED: f"{', '.join(faster)} {'is' if len(faster) == 1 else 'are'} faster "
                          "than the recursive traversal by the margin at every N",
-        stats.REFUTED: "no non-recursive traversal is faster by the margin at any N",
+        stats.REFUTED: "no non-recursive traversal is faster by the margin at every N",
         stats.EQUIVALENT: "every non-recursive traversal takes the recursive one's time, within "
                           "the margin",
-        stats.INCONCLUSIVE: "no non-recursive traversal is faster by the margin at every N, and "
-                            "not every one is ruled out",
+        stats.INCONCLUSIVE: "no non-recursive traversal is faster by the margin at every N "
+                            "yet, and not every one is ruled out",
     }[verdict]
     n, r, _ = results[shown][-1]
     sentence = (f"Trace time of each non-recursive traversal ÷ the recursive one "

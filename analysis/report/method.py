@@ -72,8 +72,11 @@ def method(inp: Inputs) -> Part:
         f"{_pct((1 - LEVEL) / 2)} rather than the 5% of a 90% interval; *refuted*: the whole "
         "interval on the other side and not inside that band; *inconclusive* otherwise. A claim "
         f"over k comparisons (one per N, say) takes each interval at 1 − {1 - LEVEL:.2f}/k "
-        "(Bonferroni) and is decided only if every comparison agrees (refuted if each is "
-        "refuted or equivalent).",
+        "(Bonferroni), so all k intervals hold together. A claim that must hold at every N (or "
+        "in every scene family, or in both its parts) is supported when every comparison "
+        "supports it and refuted as soon as one excludes the claimed effect (refuted or "
+        "equivalent there); a claim that one of several variants is enough for, (f)'s "
+        "traversals, is supported by any one and refuted only when every one is.",
     ]
     part = Part()
     lines += [

@@ -7,11 +7,11 @@ from analysis.stats.relative import relative
 from analysis.stats.verdicts import (BOTTLENECK, DOMINATES, EQUIVALENCE, EQUIVALENT, EXCITING,
                                      FASTER, INCONCLUSIVE, MORE, MUCH_FASTER, OUTCOMES, REFUTED,
                                      SUPPORTED, UNTESTED, Claimed, above, band, below, between,
-                                     combine, faster, share_above, slower, verdict)
+                                     every, faster, share_above, slower, some, verdict)
 
 __all__ = ["ALPHA", "BOTTLENECK", "DOMINATES", "EQUIVALENCE", "EQUIVALENT", "EXCITING", "FASTER",
            "INCONCLUSIVE", "LEVEL", "MORE", "MUCH_FASTER", "OUTCOMES", "REFUTED", "RESAMPLES",
            "SEED", "SUPPORTED", "UNTESTED", "Claimed", "Estimate", "above", "band", "below",
-           "between", "bonferroni", "by_process", "combine", "faster", "holm", "mean_ratio_ci",
+           "between", "bonferroni", "by_process", "every", "faster", "holm", "mean_ratio_ci",
            "median", "median_ci", "ratio_ci", "ratio_of_sums_ci", "ratio_p", "relative",
-           "share_above", "slower", "speedup", "sum_ci", "verdict", "weighted_sum_ci"]
+           "share_above", "slower", "some", "speedup", "sum_ci", "verdict", "weighted_sum_ci"]

@@ -91,13 +91,29 @@ def verdict(lo: float, hi: float, claimed: Claimed) -> str:
     return INCONCLUSIVE
 
 
-def combine(verdicts: Iterable[str]) -> str:
-    """One verdict for a family of comparisons (e.g. one per N): unanimous; a mix of refuted
-    and equivalent only is refuted (every comparison excludes the claimed effect); anything
-    else inconclusive. No comparisons: not tested."""
+def every(verdicts: Iterable[str]) -> str:
+    """One verdict for a claim that must hold in every comparison of a family (at every N, in
+    every scene family, for both parts), their intervals simultaneous (Bonferroni): supported
+    or equivalent when every comparison is; refuted when any one excludes the claimed effect
+    (refuted or equivalent there), since that one alone makes the claim false; inconclusive
+    otherwise. No comparisons: not tested."""
     vs = set(verdicts)
     if not vs:
         return UNTESTED
     if len(vs) == 1:
         return vs.pop()
-    return REFUTED if vs == {REFUTED, EQUIVALENT} else INCONCLUSIVE
+    return REFUTED if vs & {REFUTED, EQUIVALENT} else INCONCLUSIVE
+
+
+def some(verdicts: Iterable[str]) -> str:
+    """One verdict for a claim that holds when any comparison of a family shows it (one of
+    several traversals): supported when any one is; equivalent when every one is; refuted when
+    every one excludes the claimed effect; inconclusive otherwise. No comparisons: not tested."""
+    vs = set(verdicts)
+    if not vs:
+        return UNTESTED
+    if SUPPORTED in vs:
+        return SUPPORTED
+    if len(vs) == 1:
+        return vs.pop()
+    return REFUTED if vs <= {REFUTED, EQUIVALENT} else INCONCLUSIVE

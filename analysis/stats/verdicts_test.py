@@ -1,4 +1,4 @@
-"""analysis.stats.verdicts: the four outcomes at their boundaries, margins, and combine()."""
+"""analysis.stats.verdicts: the four outcomes at their boundaries, margins, and every() and some()."""
 from __future__ import annotations
 
 import math
@@ -6,7 +6,7 @@ import math
 import pytest
 
 from analysis import stats
-from analysis.stats import (EQUIVALENT, INCONCLUSIVE, REFUTED, SUPPORTED, UNTESTED, combine,
+from analysis.stats import (EQUIVALENT, INCONCLUSIVE, REFUTED, SUPPORTED, UNTESTED, every, some,
                             verdict)
 
 FASTER = stats.faster()  # ratio < 1/1.02
@@ -53,10 +53,23 @@ def test_shares_have_no_band_and_nan_decides_nothing():
     assert verdict(math.nan, math.nan, FASTER) == INCONCLUSIVE
 
 
-def test_combine():
-    assert combine([SUPPORTED, SUPPORTED]) == SUPPORTED
-    assert combine([SUPPORTED, REFUTED]) == INCONCLUSIVE
-    assert combine([SUPPORTED, EQUIVALENT]) == INCONCLUSIVE
-    assert combine([REFUTED, EQUIVALENT]) == REFUTED  # no N shows the claimed effect
-    assert combine([EQUIVALENT, EQUIVALENT]) == EQUIVALENT
-    assert combine([]) == UNTESTED
+def test_every_is_refuted_by_any_comparison_that_excludes_the_effect():
+    assert every([SUPPORTED, SUPPORTED]) == SUPPORTED
+    assert every([SUPPORTED, REFUTED]) == REFUTED
+    assert every([SUPPORTED, EQUIVALENT]) == REFUTED  # no effect at one N: not at every N
+    assert every([INCONCLUSIVE, REFUTED]) == REFUTED
+    assert every([INCONCLUSIVE, EQUIVALENT]) == REFUTED
+    assert every([SUPPORTED, INCONCLUSIVE]) == INCONCLUSIVE
+    assert every([REFUTED, EQUIVALENT]) == REFUTED
+    assert every([EQUIVALENT, EQUIVALENT]) == EQUIVALENT
+    assert every([]) == UNTESTED
+
+
+def test_some_is_supported_by_any_comparison_and_refuted_only_by_all():
+    assert some([SUPPORTED, REFUTED]) == SUPPORTED
+    assert some([INCONCLUSIVE, SUPPORTED]) == SUPPORTED
+    assert some([REFUTED, INCONCLUSIVE]) == INCONCLUSIVE
+    assert some([REFUTED, EQUIVALENT]) == REFUTED
+    assert some([EQUIVALENT, EQUIVALENT]) == EQUIVALENT
+    assert some([REFUTED]) == REFUTED
+    assert some([]) == UNTESTED

@@ -164,8 +164,9 @@ def test_claim_i_follows_the_numbers():
     loaded = _loaded("scene_families")
     sf, registries = loaded.frame, loaded.registries
     c = claim_i({"scene_families": sf}, registries)
-    # Three times over the homework tree at its own traversal, under twice as a BVH: split.
-    assert c.verdict == "inconclusive", c.sentence
+    # Three times over the homework tree at its own traversal, but under twice over it as a
+    # BVH: the claim must hold against both, so the second refutes it.
+    assert c.verdict == "refuted", c.sentence
     assert "homework ÷ sah_binned" in c.sentence and "homework_bvh ÷ sah_binned" in c.sentence
     assert c.effect.startswith("homework_bvh ÷ sah_binned render total")
     fast = sf.copy()

@@ -26,7 +26,7 @@ def experiment(name: str, processes: int = 2, args: dict | None = None) -> Exper
     return Experiment(name=name, kind="benchmark", binary=f"bench_{name}", description="test",
                       output=f"{name}.json", filter=".",
                       profiles={"quick": Profile(processes, REPS, 0.01, args),
-                                "full": Profile(max(processes, 3), REPS, 0.05, args)})
+                                "full": Profile(max(processes, 4), REPS, 0.05, args)})
 
 
 def test_processes_run_round_robin_each_experiment_its_own_count() -> None:

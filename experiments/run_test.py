@@ -68,7 +68,7 @@ def experiment(tmp_path: Path, name: str) -> Path:
     profile = {"processes": 2, "repetitions": 3, "min_time": 0.01, "args": {"spheres": [10, 100]}}
     path.write_text(json.dumps({"name": name, "binary": binary.name, "description": f"{name} test",
                                 "output": f"{name}.json",
-                                "profiles": {"full": profile | {"processes": 3}, "quick": profile}}))
+                                "profiles": {"full": profile | {"processes": 4}, "quick": profile}}))
     return path
 
 

@@ -12,8 +12,10 @@ from dataclasses import dataclass
 from pathlib import Path
 
 KINDS = ("benchmark", "process")
-MIN_REPETITIONS = {"full": 3, "quick": 2}  # in each process
-MIN_PROCESSES = {"full": 3, "quick": 2}
+MIN_REPETITIONS = {"full": 2, "quick": 2}  # in each process
+# Intervals come from the processes (t, df = processes - 1): at a family's Bonferroni level, 4
+# processes give intervals about half as wide as 3 (the t quantile falls from ~8 to ~4).
+MIN_PROCESSES = {"full": 4, "quick": 2}
 FILE_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.+-]*")
 FLAG = re.compile(r"[a-z][a-z0-9_-]*")
 WORD = re.compile(r"[A-Za-z0-9_.:+-]+")  # a value of a flag: no commas, which separate them

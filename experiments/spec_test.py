@@ -28,7 +28,7 @@ def run_py(*args: str) -> subprocess.CompletedProcess:
 def test_shipped_experiment_files_are_valid(path: Path) -> None:
     exp = load_experiment(path)
     assert exp.name == path.stem
-    assert exp.profiles["full"].processes >= 3 and exp.profiles["full"].repetitions >= 3
+    assert exp.profiles["full"].processes >= 4 and exp.profiles["full"].repetitions >= 2
     assert exp.profiles["quick"].processes >= 2 and exp.profiles["quick"].repetitions >= 2
 
 
@@ -60,8 +60,8 @@ def broken(**changes: object) -> dict:
     ([1, 2], "must be a JSON object"),
     (broken(binary=None), "missing field 'binary'"),
     (broken(name="other"), "field 'name' is 'other'"),
-    (broken(profiles__full__repetitions=2), "profiles.full: field 'repetitions' must be at least 3"),
-    (broken(profiles__full__processes=1), "profiles.full: field 'processes' must be at least 3"),
+    (broken(profiles__full__repetitions=1), "profiles.full: field 'repetitions' must be at least 2"),
+    (broken(profiles__full__processes=1), "profiles.full: field 'processes' must be at least 4"),
     (broken(profiles__quick__processes=None), "profiles.quick: missing field 'processes'"),
     (broken(profiles__quick__repetitions="three"), "field 'repetitions' must be int"),
     (broken(profiles__quick__min_time=0), "field 'min_time' must be positive"),

@@ -74,7 +74,7 @@ class Lab:
         profile = quick_profile(fake_bench.ARGS)
         obj: dict = {"name": NAME, "binary": f"bench_{NAME}", "description": "a fault test",
                      "output": f"{NAME}.json",
-                     "profiles": {"full": profile | {"processes": 3}, "quick": profile}}
+                     "profiles": {"full": profile | {"processes": 4}, "quick": profile}}
         for key, value in changes.items():
             if value is None:
                 obj.pop(key, None)

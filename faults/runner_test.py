@@ -140,7 +140,7 @@ def test_an_experiment_that_lacks_a_field_or_leaves_its_folders_is_refused(
 def test_an_experiment_cannot_set_google_benchmarks_flags(lab: Lab, flag: str) -> None:
     escape = lab.root / "escaped.json"
     profile = quick_profile({flag: [str(escape)]})
-    lab.write_experiment(profiles={"full": profile | {"processes": 3}, "quick": profile})
+    lab.write_experiment(profiles={"full": profile | {"processes": 4}, "quick": profile})
     refused(run(lab), 2, f"'args.{flag}'")
     assert not escape.exists() and lab.logged() == []
     previous_kept(lab)

@@ -56,7 +56,7 @@ def table(df: pd.DataFrame, claimed: stats.Claimed) -> pd.DataFrame:
             rows.append({"image": image, "mode": mode, "ns": len(res), "n": n,
                          "share": share(r.value), "share_lo": share(r.lo),
                          "share_hi": share(r.hi), "level": stats.bonferroni(len(res)),
-                         "verdict": stats.combine(v for _, _, v in res)})
+                         "verdict": stats.every(v for _, _, v in res)})
     return pd.DataFrame(rows)
 
 

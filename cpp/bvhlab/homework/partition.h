@@ -3,11 +3,14 @@
 //
 // The homework: "a recursive method based on a 'mean of three' approximation to the median, which
 // runs in expected linear time", switching to insertion sort "when the chunk size got down to 8".
+// Each function takes a span, or any sequence of the same shape (size(), operator[] giving a
+// reference, begin() giving a random-access iterator): the P-k-d tree's build partitions a
+// subtree whose slots are scattered over the heap (pkd/subtree_slots.h).
 
 #include <algorithm>
 #include <bit>
 #include <cstddef>
-#include <span>
+#include <type_traits>
 #include <utility>
 
 namespace bvhlab {
@@ -15,14 +18,23 @@ namespace bvhlab {
 inline constexpr std::size_t kDefaultCutoff = 8;
 inline constexpr std::size_t kMaxCutoff = 1024;
 
-template <class T, class Less>
-void insertion_sort(std::span<T> a, Less less) {
-  for (std::size_t i = 1; i < a.size(); ++i) {
-    T value = a[i];
+template <class Seq>
+using ElementOf = std::remove_cvref_t<decltype(std::declval<Seq&>()[0])>;
+
+/* Sorts a[lo, hi). */
+template <class Seq, class Less>
+void insertion_sort(Seq& a, std::size_t lo, std::size_t hi, Less less) {
+  for (std::size_t i = lo + 1; i < hi; ++i) {
+    ElementOf<Seq> value = a[i];
     std::size_t j = i;
-    for (; j > 0 && less(value, a[j - 1]); --j) a[j] = a[j - 1];
+    for (; j > lo && less(value, a[j - 1]); --j) a[j] = a[j - 1];
     a[j] = value;
   }
+}
+
+template <class Seq, class Less>
+void insertion_sort(Seq a, Less less) {
+  insertion_sort(a, 0, a.size(), less);
 }
 
 /* Hoare's partition of a[lo, hi) around `pivot`, given a[lo] <= pivot <= a[hi - 1]. Returns j
@@ -31,8 +43,8 @@ void insertion_sort(std::span<T> a, Less less) {
    pairs (Edelkamp and Weiss, "BlockQuicksort", ESA 2016): on random keys every comparison is a
    coin toss, which a branch predictor cannot learn. The last few elements go through the
    classic scan, whose sentinels are a[l - 1] <= pivot and a[r] >= pivot. */
-template <class T, class Less>
-std::size_t hoare_partition(std::span<T> a, std::size_t lo, std::size_t hi, const T& pivot,
+template <class Seq, class Less>
+std::size_t hoare_partition(Seq& a, std::size_t lo, std::size_t hi, const ElementOf<Seq>& pivot,
                             Less less) {
   constexpr std::size_t kBlock = 64;
   unsigned char left_off[kBlock], right_off[kBlock];
@@ -76,8 +88,8 @@ std::size_t hoare_partition(std::span<T> a, std::size_t lo, std::size_t hi, cons
    both scans, so they split evenly instead of going quadratic; after 2 log2 n rounds without
    finishing (an adversarial input) it hands over to std::nth_element, as introselect does
    (Musser 1997), so the worst case stays O(n log n). */
-template <class T, class Less>
-void quickselect(std::span<T> a, std::size_t k, std::size_t cutoff, Less less) {
+template <class Seq, class Less>
+void quickselect(Seq a, std::size_t k, std::size_t cutoff, Less less) {
   std::size_t lo = 0, hi = a.size();
   if (k == 0 || k >= hi) return;
   int rounds_left = 2 * int(std::bit_width(hi));
@@ -92,7 +104,7 @@ void quickselect(std::span<T> a, std::size_t k, std::size_t cutoff, Less less) {
       std::swap(a[hi - 1], a[mid]);
       if (less(a[mid], a[lo])) std::swap(a[mid], a[lo]);
     }
-    const T pivot = a[mid];
+    const ElementOf<Seq> pivot = a[mid];
     const std::size_t j = hoare_partition(a, lo, hi, pivot, less);
     if (k == j + 1) return;
     if (k < j + 1) {
@@ -101,7 +113,7 @@ void quickselect(std::span<T> a, std::size_t k, std::size_t cutoff, Less less) {
       lo = j + 1;
     }
   }
-  insertion_sort(a.subspan(lo, hi - lo), less);
+  insertion_sort(a, lo, hi, less);
 }
 
 }  // namespace bvhlab

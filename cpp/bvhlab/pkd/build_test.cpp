@@ -1,0 +1,140 @@
+#include "bvhlab/pkd/build.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "bvhlab/pkd/subtree_slots.h"
+#include "bvhlab/scene/scene.h"
+#include "bvhlab/scene/scene_family.h"
+
+namespace bvhlab {
+namespace {
+
+/* Every node of heap node i's subtree. */
+std::vector<uint64_t> subtree_of(uint64_t i, uint64_t n) {
+  std::vector<uint64_t> out;
+  for (std::vector<uint64_t> todo{i}; !todo.empty();) {
+    const uint64_t k = todo.back();
+    todo.pop_back();
+    if (k >= n) continue;
+    out.push_back(k);
+    todo.push_back(2 * k + 1);
+    todo.push_back(2 * k + 2);
+  }
+  return out;
+}
+
+/* The tree holds each sphere once, at its own centre, and every node splits its subtree at its
+   centre on its axis. */
+void expect_pkd_tree(const PkdTree& tree, std::span<const Sphere> spheres,
+                     const std::string& what) {
+  const PkdView v = tree.view();
+  ASSERT_EQ(v.nodes.size(), spheres.size()) << what;
+  std::set<uint32_t> ids;
+  for (std::size_t i = 0; i < v.nodes.size(); ++i) {
+    const PkdNode& p = v.nodes[i];
+    ids.insert(p.id());
+    ASSERT_LT(p.id(), spheres.size()) << what;
+    EXPECT_EQ(p.center.x, spheres[p.id()].center.x) << what;
+    EXPECT_EQ(p.center.y, spheres[p.id()].center.y) << what;
+    EXPECT_EQ(p.center.z, spheres[p.id()].center.z) << what;
+    EXPECT_EQ(v.radius_of(i), spheres[p.id()].radius) << what;
+    const int a = v.axis(i);
+    for (const uint64_t k : subtree_of(2 * i + 1, v.nodes.size()))
+      ASSERT_LE(v.nodes[k].center[a], p.center[a]) << what << ": node " << i << ", left " << k;
+    for (const uint64_t k : subtree_of(2 * i + 2, v.nodes.size()))
+      ASSERT_GE(v.nodes[k].center[a], p.center[a]) << what << ": node " << i << ", right " << k;
+  }
+  EXPECT_EQ(ids.size(), spheres.size()) << what;
+}
+
+TEST(PkdTree, SubtreeSizesAddUpLevelByLevel) {
+  for (const uint64_t n : {1, 2, 3, 4, 5, 6, 7, 8, 9, 100, 1023, 1024, 1025}) {
+    EXPECT_EQ(pkd_subtree_size(0, n), n);
+    for (uint64_t i = 0; i < n; ++i)
+      EXPECT_EQ(pkd_subtree_size(i, n),
+                1 + pkd_subtree_size(2 * i + 1, n) + pkd_subtree_size(2 * i + 2, n))
+          << "n " << n << " node " << i;
+    EXPECT_EQ(pkd_subtree_size(n, n), 0u);
+  }
+}
+
+TEST(PkdTree, SubtreeSlotsAreTheSubtreeLeftThenRootThenRight) {
+  for (const uint64_t n : {2, 3, 6, 10, 37, 64, 1000}) {
+    std::vector<PkdNode> nodes(n);
+    for (uint64_t root = 0; 2 * root + 1 < n; ++root) {
+      const SubtreeSlots slots(nodes, root);
+      std::vector<uint64_t> got;
+      for (std::size_t k = 0; k < slots.size(); ++k) got.push_back(slots.heap_index(k));
+      ASSERT_EQ(got[slots.left_size()], root);
+      std::vector<uint64_t> left(got.begin(), got.begin() + std::ptrdiff_t(slots.left_size()));
+      std::vector<uint64_t> right(got.begin() + std::ptrdiff_t(slots.left_size()) + 1, got.end());
+      auto want_left = subtree_of(2 * root + 1, n), want_right = subtree_of(2 * root + 2, n);
+      std::sort(left.begin(), left.end());
+      std::sort(right.begin(), right.end());
+      std::sort(want_left.begin(), want_left.end());
+      std::sort(want_right.begin(), want_right.end());
+      EXPECT_EQ(left, want_left) << "n " << n << " root " << root;
+      EXPECT_EQ(right, want_right) << "n " << n << " root " << root;
+      EXPECT_EQ(&slots[slots.left_size()], &nodes[root]);
+    }
+  }
+}
+
+TEST(PkdBuild, EverySizeAndSplitGivesAPkdTree) {
+  for (const PkdSplit split : {PkdSplit::cycling, PkdSplit::longest})
+    for (const uint32_t n : {1u, 2u, 3u, 4u, 5u, 7u, 8u, 9u, 31u, 100u, 1000u, 4097u}) {
+      const Scene scene = make_uniform_scene(n);
+      expect_pkd_tree(
+          make_pkd_tree(scene.spheres, {split}), scene.spheres,
+          "n " + std::to_string(n) + (split == PkdSplit::cycling ? " cycling" : " longest"));
+    }
+}
+
+TEST(PkdBuild, EveryFamilyKeepsItsRadii) {
+  for (const SceneFamily& family : scene_families()) {
+    const Scene scene = make_scene(family, 2000);
+    const PkdTree tree = make_pkd_tree(scene.spheres);
+    expect_pkd_tree(tree, scene.spheres, std::string(family.name));
+    float largest = 0;
+    for (const Sphere& s : scene.spheres) largest = std::max(largest, s.radius);
+    EXPECT_EQ(tree.radius, largest) << family.name;
+  }
+}
+
+TEST(PkdBuild, EqualCoordinatesStillSplit) {
+  std::vector<Sphere> spheres;
+  for (int i = 0; i < 300; ++i) spheres.push_back({{0.5f, float(i % 3), float(i % 7)}, 0.01f});
+  for (const PkdSplit split : {PkdSplit::cycling, PkdSplit::longest})
+    expect_pkd_tree(make_pkd_tree(spheres, {split}), spheres, "equal x");
+}
+
+TEST(PkdBuild, TheLongestSplitStoresTheLongestExtent) {
+  std::vector<Sphere> spheres;
+  for (int i = 0; i < 64; ++i)
+    spheres.push_back({{0.01f * float(i % 4), float(i), 0.1f * float(i % 8)}, 0.01f});
+  const PkdTree tree = make_pkd_tree(spheres, {PkdSplit::longest});
+  EXPECT_EQ(tree.view().axis(0), 1);  // y spreads over 63, x over 0.03, z over 0.7
+  expect_pkd_tree(tree, spheres, "longest");
+}
+
+TEST(PkdBuild, TheSameTreeOnAnyThreadCountAndBreakpoint) {
+  const Scene scene = make_uniform_scene(20000);
+  for (const PkdSplit split : {PkdSplit::cycling, PkdSplit::longest}) {
+    const PkdTree one = make_pkd_tree(scene.spheres, {split, kDefaultCutoff, 1});
+    for (const int threads : {2, 3, 4}) {
+      const PkdTree many = make_pkd_tree(scene.spheres, {split, kDefaultCutoff, threads});
+      ASSERT_EQ(many.nodes.size(), one.nodes.size());
+      for (std::size_t i = 0; i < one.nodes.size(); ++i)
+        ASSERT_EQ(many.nodes[i].word, one.nodes[i].word) << threads << " threads, node " << i;
+    }
+    expect_pkd_tree(make_pkd_tree(scene.spheres, {split, 1, 2}), scene.spheres, "cutoff 1");
+  }
+}
+
+}  // namespace
+}  // namespace bvhlab

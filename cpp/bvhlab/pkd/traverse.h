@@ -1,0 +1,108 @@
+#pragma once
+// Tracing one ray through the P-k-d tree, front to back (Wald et al. 2015): every node visited
+// tests its own sphere, then clips the ray's interval at its split plane widened, for each
+// child, by the largest radius in that child's subtree (the one radius of a uniform scene, a
+// bound kept for the top subtrees otherwise), since a sphere whose centre is on one side can
+// reach that far across. The child on
+// the ray's side of the plane is visited first with the part of the interval before the far
+// plane; the other is kept, with the part after the near plane, for when the nearest hit so far
+// still lies beyond its start. No boxes: the intervals are the only bounds.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "bvhlab/geom/aabb.h"
+#include "bvhlab/geom/hit.h"
+#include "bvhlab/geom/ray.h"
+#include "bvhlab/geom/sphere.h"
+#include "bvhlab/pkd/pkd_tree.h"
+#include "bvhlab/trace/batch_fn.h"
+
+namespace bvhlab {
+
+/* Float slack that keeps the intervals conservative: a plane is widened by this share of its
+   coordinate and the reach, and an interval end by this share of its t and the reach, far more
+   than the rounding of the plane, its t, or a sphere's computed hit. */
+inline constexpr float kPkdSlack = 0x1p-18f;
+
+/* Narrows [t0, t1] to the ray's part inside `box` (Williams et al. 2005), widened by the slack:
+   the root's cell, which the planes below do not bound. A NaN, from an origin on a plane of a
+   slab the ray runs along, leaves the interval as it was. */
+inline void clip_to_bounds(const Aabb& box, const RayInv& r, float& t0, float& t1) {
+  float lo = t0, hi = t1;
+  for (int a = 0; a < 3; ++a) {
+    const float pad = kPkdSlack * (std::fabs(box.lo[a]) + std::fabs(box.hi[a]));
+    const float low = box.lo[a] - pad, high = box.hi[a] + pad;
+    const float enters = ((r.sign[a] != 0 ? high : low) - r.origin[a]) * r.inv_dir[a];
+    const float leaves = ((r.sign[a] != 0 ? low : high) - r.origin[a]) * r.inv_dir[a];
+    lo = enters > lo ? enters : lo;
+    hi = leaves < hi ? leaves : hi;
+  }
+  // Scaled rather than offset, so that an infinite end, a miss, stays one.
+  t0 = std::max(t0, lo * (lo >= 0.0f ? 1.0f - kPkdSlack : 1.0f + kPkdSlack));
+  t1 = std::min(t1, hi * (hi >= 0.0f ? 1.0f + kPkdSlack : 1.0f - kPkdSlack));
+}
+
+template <Query query, class Stats>
+Hit trace_pkd(const PkdView& tree, const Ray& ray, Stats& stats) {
+  const uint64_t n = tree.nodes.size();
+  Hit best{ray.tmax, kNoHit};
+  if (n == 0) return {};
+  const RayInv inv(ray);
+  struct Pending {
+    uint64_t node;
+    float t0, t1, reach;
+  };
+  Pending stack[64];  // one entry a level at most: the tree is at most 31 levels deep
+  int top = 0;
+  uint64_t node = 0;
+  float t0 = ray.tmin, t1 = ray.tmax, reach = tree.reach_of(0, tree.radius);
+  clip_to_bounds(tree.bounds, inv, t0, t1);
+  for (;;) {
+    while (node < n && t0 <= t1 && t0 <= best.t) {
+      ++stats.nodes_visited;
+      ++stats.sphere_tests;
+      const PkdNode& p = tree.nodes[node];
+      const Hit hit{intersect({p.center, tree.radius_of(node)}, ray, best.t), p.id(),
+                    uint32_t(node)};
+      if (hit.t != std::numeric_limits<float>::infinity() && hit.improves_on(best)) {
+        best = hit;
+        if constexpr (query == Query::any) return best;
+      }
+      const int axis = tree.axis(node);
+      const float s = p.center[axis];
+      const uint64_t left = 2 * node + 1, right = left + 1;
+      const float left_reach = tree.reach_of(left, reach),
+                  right_reach = tree.reach_of(right, reach);
+      const float upper = s + left_reach + kPkdSlack * (std::fabs(s) + left_reach);
+      const float lower = s - right_reach - kPkdSlack * (std::fabs(s) + right_reach);
+      const float o = inv.origin[axis];
+      if (inv.dir[axis] == 0.0f) {  // parallel to the plane: a side holds the ray or it does not
+        const bool in_left = o <= upper, in_right = o >= lower;
+        if (in_left && in_right && right < n) stack[top++] = {right, t0, t1, right_reach};
+        node = in_left ? left : in_right ? right : n;
+        reach = in_left ? left_reach : right_reach;
+        continue;
+      }
+      // Where the ray leaves the near child's side and enters the far one's, in its own order.
+      const bool rising = inv.sign[axis] == 0;
+      const float leaves_near = ((rising ? upper : lower) - o) * inv.inv_dir[axis];
+      const float enters_far = ((rising ? lower : upper) - o) * inv.inv_dir[axis];
+      const float near_end = leaves_near + kPkdSlack * (std::fabs(leaves_near) + reach);
+      const float far_start = enters_far - kPkdSlack * (std::fabs(enters_far) + reach);
+      const uint64_t far = rising ? right : left;
+      if (far < n && far_start <= t1)
+        stack[top++] = {far, std::max(t0, far_start), t1, rising ? right_reach : left_reach};
+      node = rising ? left : right;
+      reach = rising ? left_reach : right_reach;
+      t1 = std::min(t1, near_end);
+    }
+    if (top == 0) return best;
+    const Pending& next = stack[--top];
+    node = next.node, t0 = next.t0, t1 = next.t1, reach = next.reach;
+  }
+}
+
+}  // namespace bvhlab

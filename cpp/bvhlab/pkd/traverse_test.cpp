@@ -1,0 +1,141 @@
+#include "bvhlab/pkd/traverse.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "bvhlab/homework/traverse.h"
+#include "bvhlab/pkd/build.h"
+#include "bvhlab/scene/scene_family.h"
+#include "bvhlab/testing/testing.h"
+
+namespace bvhlab {
+namespace {
+
+std::vector<Hit> trace_all(const PkdView& tree, std::span<const Ray> rays, Query query,
+                           std::vector<TraversalStats>* stats = nullptr) {
+  std::vector<Hit> hits;
+  for (const Ray& ray : rays) {
+    TraversalStats counted;
+    NoStats none;
+    if (stats != nullptr) {
+      hits.push_back(query == Query::closest ? trace_pkd<Query::closest>(tree, ray, counted)
+                                             : trace_pkd<Query::any>(tree, ray, counted));
+      stats->push_back(counted);
+    } else {
+      hits.push_back(query == Query::closest ? trace_pkd<Query::closest>(tree, ray, none)
+                                             : trace_pkd<Query::any>(tree, ray, none));
+    }
+  }
+  return hits;
+}
+
+/* The float brute force bit for bit (sphere and t), and the double one except where the ray is
+   ill-conditioned (grazing or a near tie); a hit's node holds its sphere. */
+void expect_brute_force(std::span<const Sphere> spheres, const PkdTree& tree,
+                        std::span<const Ray> rays, const std::string& what) {
+  const std::vector<test::Reference> refs = test::references(spheres, rays);
+  std::vector<TraversalStats> stats;
+  const std::vector<Hit> timed = trace_all(tree.view(), rays, Query::closest);
+  const std::vector<Hit> counted = trace_all(tree.view(), rays, Query::closest, &stats);
+  int failures = 0, ill = 0;
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    for (const Hit& got : {timed[i], counted[i]}) {
+      const Hit& fb = refs[i].fb;
+      const bool float_ok = got.prim == fb.prim && (fb.prim == kNoHit || got.t == fb.t);
+      if (got.prim != kNoHit) {
+        EXPECT_EQ(tree.nodes[got.leaf].id(), got.prim) << what;
+      }
+      if (float_ok && got.prim == refs[i].db.prim) continue;
+      if (float_ok && ill_conditioned(spheres, rays[i], got.prim, refs[i].db.prim)) {
+        ++ill;
+        continue;
+      }
+      if (++failures <= 5)
+        ADD_FAILURE() << what << " ray " << i << ": got " << got.prim << " t " << got.t
+                      << ", float brute " << fb.prim << " t " << fb.t << ", double brute "
+                      << refs[i].db.prim;
+    }
+    EXPECT_LE(stats[i].nodes_visited, tree.nodes.size()) << what;
+  }
+  EXPECT_EQ(failures, 0) << what;
+  EXPECT_LE(ill, int(rays.size()) / 500) << what << ": too many rays excused as ill-conditioned";
+}
+
+std::vector<Ray> test_rays(std::span<const Sphere> spheres, uint64_t seed) {
+  std::vector<Ray> rays = test::camera_rays(test::small_camera());
+  const std::vector<Ray> hard = test::hard_rays(spheres, seed);
+  rays.insert(rays.end(), hard.begin(), hard.end());
+  return rays;
+}
+
+TEST(PkdTraverse, EverySizeAndSplitMatchesBruteForce) {
+  for (const PkdSplit split : {PkdSplit::cycling, PkdSplit::longest})
+    for (const uint32_t n : {1u, 2u, 3u, 10u, 100u, 1000u, 5000u}) {
+      const Scene scene = make_uniform_scene(n);
+      expect_brute_force(scene.spheres, make_pkd_tree(scene.spheres, {split}),
+                         test_rays(scene.spheres, n),
+                         "n " + std::to_string(n) + (split == PkdSplit::cycling ? "" : " longest"));
+    }
+}
+
+TEST(PkdTraverse, EveryFamilyMatchesBruteForce) {
+  for (const SceneFamily& family : scene_families()) {
+    const Scene scene = make_scene(family, 1025);
+    for (const PkdSplit split : {PkdSplit::cycling, PkdSplit::longest})
+      expect_brute_force(scene.spheres, make_pkd_tree(scene.spheres, {split}),
+                         test_rays(scene.spheres, 1025), std::string(family.name));
+  }
+}
+
+TEST(PkdTraverse, AnyHitFindsAHitExactlyWhereThereIsOne) {
+  const Scene scene = make_uniform_scene(3000);
+  const PkdTree tree = make_pkd_tree(scene.spheres);
+  const std::vector<Ray> rays = test_rays(scene.spheres, 7);
+  const std::vector<Hit> any = trace_all(tree.view(), rays, Query::any);
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const Hit ref = test::brute_force(scene.spheres, rays[i]);
+    ASSERT_EQ(any[i].prim == kNoHit, ref.prim == kNoHit) << "ray " << i;
+    if (any[i].prim != kNoHit) {
+      EXPECT_EQ(intersect(scene.spheres[any[i].prim], rays[i], rays[i].tmax), any[i].t);
+    }
+  }
+}
+
+// Each sphere twice, at i and i + n: every hit is an exact tie, which goes to the lower index.
+TEST(PkdTraverse, DuplicateSpheresTieToTheLowerIndex) {
+  const Scene base = make_uniform_scene(500);
+  std::vector<Sphere> spheres(base.spheres.begin(), base.spheres.end());
+  spheres.insert(spheres.end(), base.spheres.begin(), base.spheres.end());
+  const PkdTree tree = make_pkd_tree(spheres);
+  const std::vector<Ray> rays = test::camera_rays(test::small_camera());
+  expect_brute_force(spheres, tree, rays, "duplicates");
+  for (const Hit& h : trace_all(tree.view(), rays, Query::closest))
+    EXPECT_TRUE(h.prim == kNoHit || h.prim < 500);
+}
+
+// The root's cell is the scene's box: a ray that passes it by, or points away, visits nothing.
+TEST(PkdTraverse, ARayOutsideTheScenesBoxVisitsNoNode) {
+  const Scene scene = make_uniform_scene(1000);
+  const PkdTree tree = make_pkd_tree(scene.spheres);
+  for (const Ray& ray : {Ray{{0.5f, 0.5f, -1.5f}, {0, 0, -1}}, Ray{{2.0f, 0.5f, -1.5f}, {0, 0, 1}},
+                         Ray{{0.5f, 3.0f, 0.5f}, normalize({1, 1, 0})}}) {
+    TraversalStats stats;
+    EXPECT_EQ(trace_pkd<Query::closest>(tree.view(), ray, stats).prim, kNoHit);
+    EXPECT_EQ(stats.nodes_visited, 0u);
+  }
+  TraversalStats stats;
+  EXPECT_NE(trace_pkd<Query::closest>(tree.view(), {{0.5f, 0.5f, -1.5f}, {0, 0, 1}}, stats).prim,
+            kNoHit);
+  EXPECT_GT(stats.nodes_visited, 0u);
+}
+
+TEST(PkdTraverse, EmptyTreeMisses) {
+  NoStats none;
+  EXPECT_EQ(trace_pkd<Query::closest>(PkdView{}, Ray{{0, 0, 0}, {0, 0, 1}}, none).prim, kNoHit);
+  EXPECT_EQ(trace_pkd<Query::any>(PkdView{}, Ray{{0, 0, 0}, {0, 0, 1}}, none).prim, kNoHit);
+}
+
+}  // namespace
+}  // namespace bvhlab

@@ -1,7 +1,7 @@
 #pragma once
 // Test-only: one scene's structure of every tree kind, so that any registered traversal can be
-// run over it: the homework tree, a binned-SAH BVH (binary and collapsed to 8-wide) and, where
-// Embree is built, Embree's scene.
+// run over it: the homework tree, a binned-SAH BVH (binary and collapsed to 8-wide), the P-k-d
+// tree and, where Embree is built, Embree's scene.
 
 #include <memory>
 #include <span>
@@ -11,6 +11,7 @@
 #include "bvhlab/bvh/bvh.h"
 #include "bvhlab/bvh/traverse.h"
 #include "bvhlab/bvh/wide/wide_bvh.h"
+#include "bvhlab/pkd/build.h"
 #include "bvhlab/testing/testing.h"
 #include "bvhlab/trace/batch.h"
 #if BVHLAB_WITH_EMBREE
@@ -24,6 +25,7 @@ struct EveryTree {
   Bvh bvh;
   WideBvh wide;
   std::vector<Sphere> bvh_spheres; /* in prim_ids order, shared by the binary and wide trees */
+  PkdTree pkd;
 #if BVHLAB_WITH_EMBREE
   std::unique_ptr<embree::EmbreeSpheres> embree;
 #endif
@@ -32,7 +34,8 @@ struct EveryTree {
       : homework(spheres),
         bvh(find_bvh_builder("sah_binned")->build(homework.boxes, config)),
         wide(collapse_to_wide(bvh)),
-        bvh_spheres(bvh_leaf_spheres(bvh.prim_ids, spheres)) {
+        bvh_spheres(bvh_leaf_spheres(bvh.prim_ids, spheres)),
+        pkd(make_pkd_tree(spheres)) {
 #if BVHLAB_WITH_EMBREE
     embree = std::make_unique<embree::EmbreeSpheres>(spheres);
 #endif
@@ -51,6 +54,8 @@ struct EveryTree {
         return BvhView{bvh.nodes, bvh.prim_ids, bvh_spheres};
       case TreeKind::wide_bvh:
         return WideView{wide.nodes, wide.prim_ids, bvh_spheres};
+      case TreeKind::pkd:
+        return pkd.view();
       case TreeKind::embree:
 #if BVHLAB_WITH_EMBREE
         return static_cast<const embree::EmbreeSpheres*>(embree.get());

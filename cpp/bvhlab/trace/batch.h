@@ -14,6 +14,7 @@
 #include "bvhlab/bvh/traverse.h"
 #include "bvhlab/bvh/wide/traverse.h"
 #include "bvhlab/homework/traverse.h"
+#include "bvhlab/pkd/pkd_tree.h"
 #include "bvhlab/trace/batch_fn.h"
 #include "bvhlab/util/parallel.h"
 
@@ -26,7 +27,8 @@ class EmbreeSpheres;
 
 /* A tree of any kind as its traversals read it: the views by value (they are spans), Embree's
    scene by pointer. The alternative's index is its TreeKind. */
-struct TreeView : std::variant<SceneView, BvhView, WideView, const embree::EmbreeSpheres*> {
+struct TreeView
+    : std::variant<SceneView, BvhView, WideView, const embree::EmbreeSpheres*, PkdView> {
   using variant::variant;
   TreeKind kind() const { return TreeKind(index()); }
 };
@@ -39,7 +41,8 @@ struct Traversal {
      traversals, 1 for those that trace a ray at a time. */
   int rays_per_packet;
   /* The box test: one of slab_names() where takes_slab (the homework tree's traversals, one line
-     each), else the one the code has ("williams" for bvhlab's kernels, "embree" for Embree). */
+     each), else the one the code has ("williams" for bvhlab's kernels, "embree" for Embree,
+     "planes" for the P-k-d tree, which has none). */
   std::string_view slab;
   bool takes_slab;
   /* Another name for the fastest supported line that has it ("packet16", "wide8"), or "". */

@@ -22,8 +22,8 @@ inline constexpr const char* kQueryNames[] = {"closest", "any"};
 inline constexpr uint32_t kOccluded = kNoHit - 1;
 
 /* The tree kinds; TreeView (batch.h) holds one of each's view, in this order. */
-enum class TreeKind : uint8_t { homework, bvh, wide_bvh, embree };
-inline constexpr const char* kTreeKindNames[] = {"homework", "bvh", "wide_bvh", "embree"};
+enum class TreeKind : uint8_t { homework, bvh, wide_bvh, embree, pkd };
+inline constexpr const char* kTreeKindNames[] = {"homework", "bvh", "wide_bvh", "embree", "pkd"};
 
 struct TreeView;
 

@@ -10,6 +10,7 @@
 #include "bvhlab/geom/slab.h"
 #include "bvhlab/homework/traverse_recursive.h"
 #include "bvhlab/homework/traverse_stack.h"
+#include "bvhlab/pkd/traverse.h"
 #include "bvhlab/trace/sorted.h"
 #include "bvhlab/util/cpu_features.h"
 #include "bvhlab/util/registry.h"
@@ -55,6 +56,14 @@ struct Binary {
   template <Query q, class Stats>
   static Hit trace(const BvhView& b, const Ray& r, Stats& st) {
     return trace_bvh<SlabWilliams, q>(b, r, st);
+  }
+};
+
+/* The P-k-d tree's traversal: split planes, no boxes. */
+struct Pkd {
+  template <Query q, class Stats>
+  static Hit trace(const PkdView& tree, const Ray& r, Stats& st) {
+    return trace_pkd<q>(tree, r, st);
   }
 };
 
@@ -113,6 +122,8 @@ std::vector<Traversal> make_table() {
                true, cpu_has_avx2, trace_wide8_avx2, count_wide8_avx2});
   t.push_back({"wide8_scalar", TreeKind::wide_bvh, 1, "williams", false, "wide8", kClosestAndAny,
                true, cpu_has_any, trace_wide8_scalar, count_wide8_scalar});
+  t.push_back({"pkd", TreeKind::pkd, 1, "planes", false, "", kClosestAndAny, true, cpu_has_any,
+               &EachRay<PkdView, Pkd>::trace, &EachRay<PkdView, Pkd>::counted});
 #if BVHLAB_WITH_EMBREE
   t.push_back({"rtcIntersect16", TreeKind::embree, 16, "embree", false, "", kClosestAndAny, true,
                cpu_has_any, embree_trace16, nullptr, embree_image16});

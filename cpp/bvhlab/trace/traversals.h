@@ -1,8 +1,8 @@
 #pragma once
 // The one registry of traversals: every traversal of every tree kind (the homework tree's with
-// each box test, the explicit BVH's single rays and packets, the 8-wide BVH's, and Embree's
-// where Embree is built), one table in trace/traversals.cpp, listed fastest first within each
-// tree kind, looked up with util/registry.h.
+// each box test, the explicit BVH's single rays and packets, the 8-wide BVH's, the P-k-d
+// tree's, and Embree's where Embree is built), one table in trace/traversals.cpp, listed fastest
+// first within each tree kind, looked up with util/registry.h.
 
 #include <span>
 #include <string_view>

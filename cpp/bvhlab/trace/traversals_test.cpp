@@ -103,7 +103,8 @@ TEST(TraversalRegistry, LookupByNameAliasAndBoxTest) {
   const std::vector<std::string_view> all = all_traversal_names();
   EXPECT_EQ(std::set<std::string_view>(all.begin(), all.end()).size(), all.size());
   std::size_t per_kind = 0;
-  for (const TreeKind k : {TreeKind::homework, TreeKind::bvh, TreeKind::wide_bvh, TreeKind::embree})
+  for (const TreeKind k :
+       {TreeKind::homework, TreeKind::bvh, TreeKind::wide_bvh, TreeKind::embree, TreeKind::pkd})
     per_kind += traversal_names(k).size();
   EXPECT_EQ(per_kind, all.size());
   EXPECT_EQ(traversal_aliases(TreeKind::bvh),
@@ -128,7 +129,8 @@ TEST(TraversalRegistry, PacketLinesAreThoseThatTraceRaysTogether) {
   EXPECT_TRUE(packet_traversal_names(TreeKind::homework).empty());
   EXPECT_TRUE(packet_traversal_names(TreeKind::wide_bvh).empty());
   std::vector<std::string_view> every_kind;
-  for (const TreeKind k : {TreeKind::homework, TreeKind::bvh, TreeKind::wide_bvh, TreeKind::embree})
+  for (const TreeKind k :
+       {TreeKind::homework, TreeKind::bvh, TreeKind::wide_bvh, TreeKind::embree, TreeKind::pkd})
     for (const std::string_view name : packet_traversal_names(k)) every_kind.push_back(name);
   EXPECT_EQ(all_packet_traversal_names(), every_kind);
   EXPECT_EQ(every_kind.size(), BVHLAB_WITH_EMBREE ? 5u : 4u);

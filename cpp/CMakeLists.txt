@@ -1,6 +1,7 @@
 # The library, by role: geom/ (rays, spheres, boxes, box tests, the double-precision reference),
 # scene/, homework/ (the homework's implicit tree), bvh/ (explicit BVHs, wide/ and packet/),
-# pkd/ (the P-k-d tree: the spheres as the tree's nodes), trace/ (images), util/; io/ (files, memory, images) is for the tools only.
+# pkd/ (the P-k-d tree: the spheres as the tree's nodes), trace/ (images), util/; io/ (files,
+# memory, images) is for the tools only.
 add_library(bvhlab STATIC
   bvhlab/scene/scene.cpp
   bvhlab/scene/scene_family.cpp

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <concepts>
 #include <cstddef>
 #include <type_traits>
 #include <utility>
@@ -21,8 +22,15 @@ inline constexpr std::size_t kMaxCutoff = 1024;
 template <class Seq>
 using ElementOf = std::remove_cvref_t<decltype(std::declval<Seq&>()[0])>;
 
+/* A view of slots, copied by value like a span: a container here would be partitioned as a copy. */
+template <class Seq>
+concept SlotView = std::is_trivially_copyable_v<Seq> && requires(const Seq& a, std::size_t i) {
+  { a.size() } -> std::convertible_to<std::size_t>;
+  { a[i] } -> std::same_as<ElementOf<Seq>&>;
+};
+
 /* Sorts a[lo, hi). */
-template <class Seq, class Less>
+template <SlotView Seq, class Less>
 void insertion_sort(Seq& a, std::size_t lo, std::size_t hi, Less less) {
   for (std::size_t i = lo + 1; i < hi; ++i) {
     ElementOf<Seq> value = a[i];
@@ -32,7 +40,7 @@ void insertion_sort(Seq& a, std::size_t lo, std::size_t hi, Less less) {
   }
 }
 
-template <class Seq, class Less>
+template <SlotView Seq, class Less>
 void insertion_sort(Seq a, Less less) {
   insertion_sort(a, 0, a.size(), less);
 }
@@ -43,7 +51,7 @@ void insertion_sort(Seq a, Less less) {
    pairs (Edelkamp and Weiss, "BlockQuicksort", ESA 2016): on random keys every comparison is a
    coin toss, which a branch predictor cannot learn. The last few elements go through the
    classic scan, whose sentinels are a[l - 1] <= pivot and a[r] >= pivot. */
-template <class Seq, class Less>
+template <SlotView Seq, class Less>
 std::size_t hoare_partition(Seq& a, std::size_t lo, std::size_t hi, const ElementOf<Seq>& pivot,
                             Less less) {
   constexpr std::size_t kBlock = 64;
@@ -88,7 +96,7 @@ std::size_t hoare_partition(Seq& a, std::size_t lo, std::size_t hi, const Elemen
    both scans, so they split evenly instead of going quadratic; after 2 log2 n rounds without
    finishing (an adversarial input) it hands over to std::nth_element, as introselect does
    (Musser 1997), so the worst case stays O(n log n). */
-template <class Seq, class Less>
+template <SlotView Seq, class Less>
 void quickselect(Seq a, std::size_t k, std::size_t cutoff, Less less) {
   std::size_t lo = 0, hi = a.size();
   if (k == 0 || k >= hi) return;

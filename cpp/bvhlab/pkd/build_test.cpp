@@ -85,6 +85,20 @@ TEST(PkdTree, SubtreeSlotsAreTheSubtreeLeftThenRootThenRight) {
   }
 }
 
+TEST(PkdTree, SubtreeSlotsIterateAsARandomAccessRange) {
+  const Scene scene = make_uniform_scene(1000);
+  std::vector<PkdNode> nodes;
+  for (uint32_t i = 0; i < 1000; ++i) nodes.push_back({scene.spheres[i].center, i});
+  const SubtreeSlots slots(nodes, 2);
+  const auto by_x = [](const PkdNode& a, const PkdNode& b) { return a.center.x < b.center.x; };
+  std::sort(slots.begin(), slots.begin() + std::ptrdiff_t(slots.size()), by_x);
+  for (std::size_t k = 1; k < slots.size(); ++k)
+    ASSERT_LE(slots[k - 1].center.x, slots[k].center.x);
+  std::set<uint32_t> ids;
+  for (const uint64_t i : subtree_of(2, nodes.size())) ids.insert(nodes[i].id());
+  EXPECT_EQ(ids.size(), slots.size());  // a permutation within the subtree, nothing lost
+}
+
 TEST(PkdBuild, EverySizeAndSplitGivesAPkdTree) {
   for (const PkdSplit split : {PkdSplit::cycling, PkdSplit::longest})
     for (const uint32_t n : {1u, 2u, 3u, 4u, 5u, 7u, 8u, 9u, 31u, 100u, 1000u, 4097u}) {
@@ -104,6 +118,20 @@ TEST(PkdBuild, EveryFamilyKeepsItsRadii) {
     for (const Sphere& s : scene.spheres) largest = std::max(largest, s.radius);
     EXPECT_EQ(tree.radius, largest) << family.name;
   }
+}
+
+TEST(PkdBuild, SubtreeBoundsAreEachSubtreesLargestRadius) {
+  const Scene scene = make_scene(*find_scene_family("mixed_radii"), 70000);
+  const PkdTree tree = make_pkd_tree(scene.spheres);
+  ASSERT_EQ(tree.subtree_radius.size(), kPkdBoundNodes);  // the deeper ones inherit
+  for (const uint64_t i :
+       {uint64_t{0}, uint64_t{1}, uint64_t{2}, uint64_t{100}, kPkdBoundNodes - 1}) {
+    float largest = 0;
+    for (const uint64_t k : subtree_of(i, tree.nodes.size()))
+      largest = std::max(largest, tree.radii[k]);
+    EXPECT_EQ(tree.subtree_radius[i], largest) << "node " << i;
+  }
+  EXPECT_TRUE(make_pkd_tree(make_uniform_scene(100).spheres).subtree_radius.empty());
 }
 
 TEST(PkdBuild, EqualCoordinatesStillSplit) {
@@ -132,7 +160,10 @@ TEST(PkdBuild, TheSameTreeOnAnyThreadCountAndBreakpoint) {
       for (std::size_t i = 0; i < one.nodes.size(); ++i)
         ASSERT_EQ(many.nodes[i].word, one.nodes[i].word) << threads << " threads, node " << i;
     }
-    expect_pkd_tree(make_pkd_tree(scene.spheres, {split, 1, 2}), scene.spheres, "cutoff 1");
+    // Distinct keys fix the tree: the breakpoint only changes how it is found.
+    const PkdTree by_insertion = make_pkd_tree(scene.spheres, {split, 1, 2});
+    for (std::size_t i = 0; i < one.nodes.size(); ++i)
+      ASSERT_EQ(by_insertion.nodes[i].word, one.nodes[i].word) << "cutoff 1, node " << i;
   }
 }
 

@@ -17,6 +17,7 @@ namespace bvhlab {
 
 class SubtreeSlots {
  public:
+  SubtreeSlots() = default;
   /* The subtree of heap node `root` in the tree `nodes`. */
   SubtreeSlots(std::span<PkdNode> nodes, uint64_t root)
       : nodes_(nodes.data()),
@@ -37,40 +38,9 @@ class SubtreeSlots {
     return in_child(2 * root_ + 2, k - left_ - 1);
   }
 
-  class Iterator {
-   public:
-    using iterator_category = std::random_access_iterator_tag;
-    using value_type = PkdNode;
-    using difference_type = std::ptrdiff_t;
-    using pointer = PkdNode*;
-    using reference = PkdNode&;
-
-    Iterator() = default;
-    Iterator(const SubtreeSlots* slots, difference_type at) : slots_(slots), at_(at) {}
-
-    reference operator*() const { return (*slots_)[std::size_t(at_)]; }
-    pointer operator->() const { return &**this; }
-    reference operator[](difference_type d) const { return *(*this + d); }
-    Iterator& operator++() { return ++at_, *this; }
-    Iterator& operator--() { return --at_, *this; }
-    Iterator operator++(int) { return {slots_, at_++}; }
-    Iterator operator--(int) { return {slots_, at_--}; }
-    Iterator& operator+=(difference_type d) { return at_ += d, *this; }
-    Iterator& operator-=(difference_type d) { return at_ -= d, *this; }
-    friend Iterator operator+(Iterator i, difference_type d) { return i += d; }
-    friend Iterator operator+(difference_type d, Iterator i) { return i += d; }
-    friend Iterator operator-(Iterator i, difference_type d) { return i -= d; }
-    friend difference_type operator-(const Iterator& a, const Iterator& b) { return a.at_ - b.at_; }
-    friend bool operator==(const Iterator& a, const Iterator& b) { return a.at_ == b.at_; }
-    friend auto operator<=>(const Iterator& a, const Iterator& b) { return a.at_ <=> b.at_; }
-
-   private:
-    const SubtreeSlots* slots_ = nullptr;
-    difference_type at_ = 0;
-  };
-
-  Iterator begin() const { return {this, 0}; }
-  Iterator end() const { return {this, std::ptrdiff_t(size_)}; }
+  class Iterator;
+  /* For std::nth_element, quickselect's fallback. */
+  Iterator begin() const;
 
  private:
   static uint64_t in_child(uint64_t child, uint64_t k) {
@@ -78,10 +48,48 @@ class SubtreeSlots {
     return (child << level) + k;
   }
 
-  PkdNode* nodes_;
-  uint64_t root_;
-  std::size_t left_;
-  std::size_t size_;
+  PkdNode* nodes_ = nullptr;
+  uint64_t root_ = 0;
+  std::size_t left_ = 0;
+  std::size_t size_ = 0;
 };
+
+class SubtreeSlots::Iterator {
+ public:
+  using iterator_category = std::random_access_iterator_tag;
+  using value_type = PkdNode;
+  using difference_type = std::ptrdiff_t;
+  using pointer = PkdNode*;
+  using reference = PkdNode&;
+
+  Iterator() = default;
+  Iterator(const SubtreeSlots& slots, difference_type at) : slots_(slots), at_(at) {}
+
+  reference operator*() const { return slots_[std::size_t(at_)]; }
+  pointer operator->() const { return &**this; }
+  reference operator[](difference_type d) const { return *(*this + d); }
+  Iterator& operator++() { return ++at_, *this; }
+  Iterator& operator--() { return --at_, *this; }
+  Iterator operator++(int) { return {slots_, at_++}; }
+  Iterator operator--(int) { return {slots_, at_--}; }
+  Iterator& operator+=(difference_type d) { return at_ += d, *this; }
+  Iterator& operator-=(difference_type d) { return at_ -= d, *this; }
+  friend Iterator operator+(Iterator i, difference_type d) { return i += d; }
+  friend Iterator operator+(difference_type d, Iterator i) { return i += d; }
+  friend Iterator operator-(Iterator i, difference_type d) { return i -= d; }
+  friend difference_type operator-(const Iterator& a, const Iterator& b) { return a.at_ - b.at_; }
+  friend bool operator==(const Iterator& a, const Iterator& b) { return a.at_ == b.at_; }
+  friend auto operator<=>(const Iterator& a, const Iterator& b) { return a.at_ <=> b.at_; }
+
+ private:
+  SubtreeSlots slots_;  // four words, copied: the iterator outlives the SubtreeSlots it came from
+  difference_type at_ = 0;
+};
+
+inline SubtreeSlots::Iterator SubtreeSlots::begin() const {
+  return {*this, 0};
+}
+
+static_assert(std::random_access_iterator<SubtreeSlots::Iterator>);
 
 }  // namespace bvhlab

@@ -3,10 +3,10 @@
 // tests its own sphere, then clips the ray's interval at its split plane widened, for each
 // child, by the largest radius in that child's subtree (the one radius of a uniform scene, a
 // bound kept for the top subtrees otherwise), since a sphere whose centre is on one side can
-// reach that far across. The child on
-// the ray's side of the plane is visited first with the part of the interval before the far
-// plane; the other is kept, with the part after the near plane, for when the nearest hit so far
-// still lies beyond its start. No boxes: the intervals are the only bounds.
+// reach that far across. The child on the ray's side of the plane is visited first with the part
+// of the interval before the far plane; the other is kept, with the part after the near plane,
+// for when the nearest hit so far still lies beyond its start. No boxes: the intervals, inside
+// the scene's box, are the only bounds.
 
 #include <algorithm>
 #include <cmath>
@@ -24,7 +24,8 @@ namespace bvhlab {
 
 /* Float slack that keeps the intervals conservative: a plane is widened by this share of its
    coordinate and the reach, and an interval end by this share of its t and the reach, far more
-   than the rounding of the plane, its t, or a sphere's computed hit. */
+   than the rounding of a plane or of its t. A grazing ray's computed hit can in principle err by
+   more (about sqrt(eps) r); no ray of the tests, grazing ones included, finds it culled. */
 inline constexpr float kPkdSlack = 0x1p-18f;
 
 /* Narrows [t0, t1] to the ray's part inside `box` (Williams et al. 2005), widened by the slack:
@@ -49,7 +50,7 @@ template <Query query, class Stats>
 Hit trace_pkd(const PkdView& tree, const Ray& ray, Stats& stats) {
   const uint64_t n = tree.nodes.size();
   Hit best{ray.tmax, kNoHit};
-  if (n == 0) return {};
+  if (n == 0) return {};  // a miss, as every traversal's empty tree
   const RayInv inv(ray);
   struct Pending {
     uint64_t node;
@@ -93,7 +94,7 @@ Hit trace_pkd(const PkdView& tree, const Ray& ray, Stats& stats) {
       const float near_end = leaves_near + kPkdSlack * (std::fabs(leaves_near) + reach);
       const float far_start = enters_far - kPkdSlack * (std::fabs(enters_far) + reach);
       const uint64_t far = rising ? right : left;
-      if (far < n && far_start <= t1)
+      if (far < n && !(far_start > t1))  // NaN, 0 * inf on a plane, keeps the far child
         stack[top++] = {far, std::max(t0, far_start), t1, rising ? right_reach : left_reach};
       node = rising ? left : right;
       reach = rising ? left_reach : right_reach;

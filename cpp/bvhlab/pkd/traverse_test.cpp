@@ -90,17 +90,47 @@ TEST(PkdTraverse, EveryFamilyMatchesBruteForce) {
 }
 
 TEST(PkdTraverse, AnyHitFindsAHitExactlyWhereThereIsOne) {
-  const Scene scene = make_uniform_scene(3000);
-  const PkdTree tree = make_pkd_tree(scene.spheres);
-  const std::vector<Ray> rays = test_rays(scene.spheres, 7);
-  const std::vector<Hit> any = trace_all(tree.view(), rays, Query::any);
-  for (std::size_t i = 0; i < rays.size(); ++i) {
-    const Hit ref = test::brute_force(scene.spheres, rays[i]);
-    ASSERT_EQ(any[i].prim == kNoHit, ref.prim == kNoHit) << "ray " << i;
-    if (any[i].prim != kNoHit) {
-      EXPECT_EQ(intersect(scene.spheres[any[i].prim], rays[i], rays[i].tmax), any[i].t);
+  for (const SceneFamily& family : scene_families()) {
+    const Scene scene = make_scene(family, 3000);
+    const PkdTree tree = make_pkd_tree(scene.spheres);
+    const std::vector<Ray> rays = test_rays(scene.spheres, 7);
+    const std::vector<Hit> any = trace_all(tree.view(), rays, Query::any);
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      const Hit ref = test::brute_force(scene.spheres, rays[i]);
+      ASSERT_EQ(any[i].prim == kNoHit, ref.prim == kNoHit) << family.name << " ray " << i;
+      if (any[i].prim != kNoHit) {
+        EXPECT_EQ(intersect(scene.spheres[any[i].prim], rays[i], rays[i].tmax), any[i].t);
+      }
     }
   }
+}
+
+// Beyond the top 16 levels a subtree's reach is its ancestor's bound: correct, only looser.
+TEST(PkdTraverse, DeepSubtreesOfMixedRadiiMatchBruteForce) {
+  const Scene scene = make_scene(*find_scene_family("mixed_radii"), 70000);
+  std::vector<Ray> rays = test::hard_rays(scene.spheres, 70000);
+  rays.resize(600);
+  expect_brute_force(scene.spheres, make_pkd_tree(scene.spheres), rays, "mixed_radii 70000");
+}
+
+// Spheres on a lattice: split planes through rows of centres, rays along them.
+TEST(PkdTraverse, RaysInSplitPlanesOfALatticeMatchBruteForce) {
+  std::vector<Sphere> spheres;
+  for (int x = 0; x < 8; ++x)
+    for (int y = 0; y < 8; ++y)
+      for (int z = 0; z < 8; ++z) spheres.push_back({{x / 8.0f, y / 8.0f, z / 8.0f}, 0.03f});
+  std::vector<Ray> rays = test::hard_rays(spheres, 8);
+  for (int a = 0; a < 3; ++a)
+    for (int i = 0; i < 8; ++i) {
+      Vec3 o{i / 8.0f, i / 8.0f, i / 8.0f}, d{0, 0, 0};
+      o[a] = -1.0f;
+      d[a] = 1.0f;
+      rays.push_back({o, d});
+      o[(a + 1) % 3] += 0.03f;  // tangent to a row
+      rays.push_back({o, d});
+    }
+  for (const PkdSplit split : {PkdSplit::cycling, PkdSplit::longest})
+    expect_brute_force(spheres, make_pkd_tree(spheres, {split}), rays, "lattice");
 }
 
 // Each sphere twice, at i and i + n: every hit is an exact tie, which goes to the lower index.

@@ -13,8 +13,10 @@ from pathlib import Path
 
 KINDS = ("benchmark", "process")
 MIN_REPETITIONS = {"full": 2, "quick": 2}  # in each process
-# Intervals come from the processes (t, df = processes - 1): at a family's Bonferroni level, 4
-# processes give intervals about half as wide as 3 (the t quantile falls from ~8 to ~4).
+# Intervals come from the processes (t, df = processes - 1): at the claims' Bonferroni levels
+# (k = 4 to 12) the t quantile falls from 9-15 with 3 processes to 5-8 with 4, so intervals about
+# half as wide. With 2 repetitions a process's median is their mean: the host rule, not the
+# median, must leave a disturbed one out.
 MIN_PROCESSES = {"full": 4, "quick": 2}
 FILE_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.+-]*")
 FLAG = re.compile(r"[a-z][a-z0-9_-]*")

@@ -54,7 +54,7 @@ def claim_a(frames: Frames) -> Claim:
     n, r, _ = res[-1]
     conclusion = {
         stats.SUPPORTED: "preprocessing dominates at every N the homework ran",
-        stats.REFUTED: "preprocessing does not dominate at every N the homework ran",
+        stats.REFUTED: "preprocessing fails to dominate at some N the homework ran",
         stats.EQUIVALENT: "build and trace take the same time, within the margin, at every N "
                           "the homework ran",
         stats.INCONCLUSIVE: "not every N the homework ran is decided",

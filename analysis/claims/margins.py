@@ -37,7 +37,7 @@ H_TRACE = stats.between(1 / v.MUCH_FASTER, 1 / v.FASTER,
 H_TOTAL = stats.between(v.FASTER, SLIGHTLY, f"{v.FASTER:g} < total ÷ cycling < {SLIGHTLY:g}")
 H_TEXT = f"{H_TRACE.text} and {H_TOTAL.text} at every N"
 H_RESOLUTION = v.EQUIVALENCE  # an interval wider than ±2% cannot tell "somewhat" from nothing
-I = stats.above(v.MANY_TIMES, f"the homework tree's total ÷ the best better tree's, a render "
+I = stats.above(v.MANY_TIMES, f"the homework tree's total ÷ some better tree's, a render "
                                "of many diffuse rays a hit pixel (scene_families' spp: cold "
                                "build + primary image + diffuse rays), > "
                                f"{v.MANY_TIMES:g} in every scene family, against the homework "

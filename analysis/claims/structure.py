@@ -1,8 +1,9 @@
 """Claim (i): "for more 'realistic' ray-tracing problems, a good structure (that is, better than
 the one I used) could certainly pay off many times over", judged on a measured realistic render
 (analysis.tables.rendering): cold build, primary image and many diffuse rays a hit pixel, the
-homework tree's total over the best better tree's in every scene family, against the homework
-tree at its own traversal and laid out as a BVH at the same traversal as the others."""
+homework tree's total over some better tree's in every scene family, against the homework tree
+at its own traversal and laid out as a BVH at the same traversal as the others. The sentence
+shows each family's better tree of the smallest total, the one with the largest ratios."""
 from __future__ import annotations
 
 import math
@@ -31,11 +32,10 @@ def _family_verdict(better: pd.DataFrame) -> str:
 
 
 def _claim_i_measured(frames: Frames, scene_families: tuple[str, ...]) -> Claim | None:
-    """(i) in every family at its largest N with both baselines rendered, against each, the
-    better tree of the smallest render total: supported only when every comparison says so and
-    every family with a render was judged; refuted when in some family no better tree can. The
-    family of intervals counts every better tree's comparisons, as the best is chosen on the
-    same data."""
+    """(i) in every family at its largest N with both baselines rendered: supported when in
+    each some better tree beats both baselines by the margin and every family with a render was
+    judged; refuted when in some family no better tree can. The family of intervals counts every
+    better tree's comparisons, as the best is chosen on the same data."""
     sf = frames.get("scene_families")
     if sf is None or not (sf["family"] == tr.FAMILY).any():
         return None

@@ -154,8 +154,8 @@ def claim_f(frames: Frames) -> Claim:
         stats.REFUTED: "no non-recursive traversal is faster by the margin at every N",
         stats.EQUIVALENT: "every non-recursive traversal takes the recursive one's time, within "
                           "the margin",
-        stats.INCONCLUSIVE: "no non-recursive traversal is faster by the margin at every N "
-                            "yet, and not every one is ruled out",
+        stats.INCONCLUSIVE: "no non-recursive traversal is shown faster by the margin at "
+                            "every N, and not every one is ruled out",
     }[verdict]
     n, r, _ = results[shown][-1]
     sentence = (f"Trace time of each non-recursive traversal ÷ the recursive one "

@@ -97,7 +97,9 @@ def claims_section(claims: list[Claim], replicate: list[Claim] | None = None,
                  f"no-difference band {EQUIVALENT_TEXT}; *refuted*: the whole interval outside "
                  "the margin and not inside the band; *inconclusive*: anything else. Where a "
                  "claim is judged over k comparisons (one per N, say) its intervals are at "
-                 f"1 − {1 - stats.LEVEL:.2f}/k (Bonferroni), the level shown beside the value.",
+                 f"1 − {1 - stats.LEVEL:.2f}/k (Bonferroni), the level shown beside the value. "
+                 "A claim made at every N is refuted by the one comparison that excludes it, "
+                 "which need not be the one shown (the largest N's): the sentence names them.",
                  ""])
     if replicate is not None:
         part.add("Beside the first run, the replicate (`make replicate`: every experiment "

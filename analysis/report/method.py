@@ -76,7 +76,9 @@ def method(inp: Inputs) -> Part:
         "in every scene family, or in both its parts) is supported when every comparison "
         "supports it and refuted as soon as one excludes the claimed effect (refuted or "
         "equivalent there); a claim that one of several variants is enough for, (f)'s "
-        "traversals, is supported by any one and refuted only when every one is.",
+        "traversals or (i)'s better trees in a family, is supported by any one and refuted "
+        "only when every one is. (g) joins its three parts at each N = 2^k + m so that a pair "
+        "whose excluding parts show no difference, the rest holding, is equivalent.",
     ]
     part = Part()
     lines += [

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <functional>
-#include <limits>
 #include <stdexcept>
 #include <thread>
 #include <utility>
@@ -46,19 +45,10 @@ void split_on(int axis, const SubtreeSlots& slots, std::size_t cutoff) {
 
 /* The axis along which the subtree's centres spread the most; the lowest on a tie. */
 int longest_axis(const SubtreeSlots& slots) {
-  constexpr float inf = std::numeric_limits<float>::infinity();
-  Vec3 lo{inf, inf, inf}, hi{-inf, -inf, -inf};
-  for (std::size_t k = 0; k < slots.size(); ++k) {
-    const Vec3& c = slots[k].center;
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = std::min(lo[a], c[a]);
-      hi[a] = std::max(hi[a], c[a]);
-    }
-  }
-  int best = 0;
-  for (int a = 1; a < 3; ++a)
-    if (hi[a] - lo[a] > hi[best] - lo[best]) best = a;
-  return best;
+  Aabb centres = Aabb::empty();
+  for (std::size_t k = 0; k < slots.size(); ++k)
+    centres = merge(centres, {slots[k].center, slots[k].center});
+  return centres.longest_axis();
 }
 
 void build_subtree(std::span<PkdNode> nodes, uint64_t root, const PkdBuildConfig& config,
@@ -92,8 +82,7 @@ PkdTree make_pkd_tree(std::span<const Sphere> spheres, const PkdBuildConfig& con
   tree.nodes.resize(spheres.size());
   float largest = 0.0f;
   bool same = true;
-  constexpr float inf = std::numeric_limits<float>::infinity();
-  tree.bounds = {{inf, inf, inf}, {-inf, -inf, -inf}};
+  tree.bounds = Aabb::empty();
   for (std::size_t i = 0; i < spheres.size(); ++i) {
     tree.nodes[i] = {spheres[i].center, uint32_t(i)};
     largest = std::max(largest, spheres[i].radius);

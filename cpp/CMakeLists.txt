@@ -21,6 +21,7 @@ add_library(bvhlab STATIC
   bvhlab/bvh/wide/quality.cpp
   bvhlab/bvh/packet/traverse.cpp
   bvhlab/pkd/build.cpp
+  bvhlab/pkd/packet_traverse.cpp
   bvhlab/trace/trace.cpp
   bvhlab/trace/diffuse.cpp
   bvhlab/trace/sorted.cpp

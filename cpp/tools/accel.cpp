@@ -2,12 +2,15 @@
 
 #include "clock.h"
 
+#include <iostream>
 #include <stdexcept>
+#include <string>
 
 #include "bvhlab/bvh/bvh.h"
 #include "bvhlab/bvh/traverse.h"
 #include "bvhlab/bvh/wide/wide_bvh.h"
 #include "bvhlab/io/json.h"
+#include "bvhlab/pkd/build.h"
 #include "bvhlab/trace/traversals.h"
 #include "bvhlab/util/parallel.h"
 #if BVHLAB_WITH_EMBREE
@@ -34,7 +37,7 @@ class CompleteTreeAccel final : public Accel {
       leaf_spheres_[i] = r.scene->sphere(params, slots[i].prim());
     });
   }
-  std::span<const Sphere> leaf_spheres() const override { return leaf_spheres_; }
+  LeafSpheres leaf_spheres() const override { return leaf_spheres_; }
   std::size_t bytes() const override { return tree_.bytes(); }
   uint64_t nodes() const override { return 2 * uint64_t(tree_.leaf_count()) - 1; }
   int depth() const override { return tree_depth(tree_.leaf_count()); }
@@ -66,7 +69,7 @@ class BvhAccel final : public Accel {
     parallel_for(prims.size(), r.threads,
                  [&](std::size_t i) { leaf_spheres_[i] = r.scene->sphere(params, prims[i]); });
   }
-  std::span<const Sphere> leaf_spheres() const override { return leaf_spheres_; }
+  LeafSpheres leaf_spheres() const override { return leaf_spheres_; }
   std::size_t bytes() const override { return wide() ? wide_.bytes() : bvh_.bytes(); }
   uint64_t nodes() const override { return wide() ? wide_.nodes.size() : bvh_.nodes.size(); }
   int depth() const override { return -1; }
@@ -82,6 +85,33 @@ class BvhAccel final : public Accel {
   std::vector<Sphere> leaf_spheres_;
 };
 
+/* The P-k-d tree, its nodes made straight from the scene's definition: the spheres are never
+   held apart from them. */
+class PkdAccel final : public Accel {
+ public:
+  explicit PkdAccel(const RenderRequest& r) {
+    const SceneParams params = r.scene->params(r.spheres, r.seed);
+    const PkdBuildConfig config{r.pkd_builder->split, r.config.cutoff, r.threads};
+    PkdProgress progress;
+    if (r.spheres >= kProgressSpheres)
+      progress = [](std::string_view stage, int percent) {
+        std::cerr << ("bvhlab-render: P-k-d tree: " + std::string(stage) + " " +
+                      std::to_string(percent) + "%\n")
+                  << std::flush;
+      };
+    tree_ = make_pkd_tree(
+        r.spheres, [&](uint64_t i) { return r.scene->sphere(params, i); }, config, progress);
+  }
+  LeafSpheres leaf_spheres() const override { return LeafSpheres(tree_.view()); }
+  std::size_t bytes() const override { return tree_.bytes(); }
+  uint64_t nodes() const override { return tree_.nodes.size(); }
+  int depth() const override { return pkd_depth(tree_.nodes.size() - 1); }
+
+ private:
+  TreeView tree() const override { return tree_.view(); }
+  PkdTree tree_;
+};
+
 #if BVHLAB_WITH_EMBREE
 /* Intel Embree over the same spheres, one device thread for its build. Its hits name the sphere,
    so the spheres stay in scene order and Hit.leaf is set to the sphere's index. */
@@ -90,7 +120,7 @@ class EmbreeAccel final : public Accel {
   explicit EmbreeAccel(const RenderRequest& r)
       : spheres_(make_scene(*r.scene, r.spheres, r.seed).spheres),
         embree_(spheres_, embree::Config{embree::Quality::medium, 1, false}) {}
-  std::span<const Sphere> leaf_spheres() const override { return spheres_; }
+  LeafSpheres leaf_spheres() const override { return spheres_; }
   std::size_t bytes() const override { return 0; }
   uint64_t nodes() const override { return 0; }
   int depth() const override { return -1; }
@@ -152,6 +182,7 @@ std::string traversal_registry_json() {
 std::unique_ptr<Accel> build_accel(const RenderRequest& r) {
   const Traversal* traversal = find_traversal(r.traversal, r.slab);
   const TreeKind kind = r.embree                   ? TreeKind::embree
+                        : r.pkd_builder != nullptr ? TreeKind::pkd
                         : r.bvh_builder == nullptr ? TreeKind::homework
                         : traversal != nullptr && traversal->tree == TreeKind::wide_bvh
                             ? TreeKind::wide_bvh
@@ -167,6 +198,8 @@ std::unique_ptr<Accel> build_accel(const RenderRequest& r) {
 #else
     throw std::invalid_argument("this bvhlab-render was built without Embree");
 #endif
+  } else if (kind == TreeKind::pkd) {
+    accel = std::make_unique<PkdAccel>(r);
   } else if (kind == TreeKind::homework) {
     accel = std::make_unique<CompleteTreeAccel>(r);
   } else {

@@ -1,13 +1,15 @@
 #pragma once
 // What bvhlab-render traces, behind one interface: the homework's complete tree (any of its
-// builders), an explicit BVH (SAH or LBVH, binary or collapsed to 8-wide), or Intel Embree, each
-// traced by the registered traversal the request names (bvhlab/trace/traversals.h).
+// builders), an explicit BVH (SAH or LBVH, binary or collapsed to 8-wide), the P-k-d tree, or
+// Intel Embree, each traced by the registered traversal the request names
+// (bvhlab/trace/traversals.h).
 
 #include <memory>
 #include <span>
 #include <string>
 
 #include "bvhlab/homework/node.h"
+#include "bvhlab/trace/leaf_spheres.h"
 #include "bvhlab/trace/trace.h"
 #include "render_request.h"
 
@@ -28,7 +30,7 @@ class Accel {
                   std::span<Hit> hits, int threads) const;
   void trace_rays_counted(const Traversal& traversal, std::span<const Ray> rays, Query query,
                           std::span<Hit> hits, std::span<TraversalStats> stats, int threads) const;
-  virtual std::span<const Sphere> leaf_spheres() const = 0;
+  virtual LeafSpheres leaf_spheres() const = 0;
   virtual std::size_t bytes() const = 0;
   virtual uint64_t nodes() const = 0;
   virtual int depth() const = 0;
@@ -58,5 +60,8 @@ std::string traversal_registry_json();
    ready to trace (the spheres are made on the fly, on r.threads threads where it can). Throws
    std::invalid_argument if the traversal is not one of the structure's kind. */
 std::unique_ptr<Accel> build_accel(const RenderRequest& r);
+
+/* From this many spheres (a build of seconds on), the P-k-d tree's build says how far it is. */
+inline constexpr uint64_t kProgressSpheres = 10'000'000;
 
 }  // namespace bvhlab::cli

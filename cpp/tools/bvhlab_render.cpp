@@ -1,7 +1,7 @@
-// bvhlab-render: builds a tree (the homework's, an explicit BVH, or Embree's) over one of the
-// seeded scenes, traces one image (and, if asked, diffuse rays from its hits) and prints what
-// it cost as one JSON object. A failure is one line on stderr and an exit status by its kind
-// (cli/exit_code.h); no file is left half-written.
+// bvhlab-render: builds a tree (the homework's, an explicit BVH, the P-k-d tree, or Embree's)
+// over one of the seeded scenes, traces one image (and, if asked, diffuse rays from its hits)
+// and prints what it cost as one JSON object. A failure is one line on stderr and an exit status by
+// its kind (cli/exit_code.h); no file is left half-written.
 
 #include <signal.h>
 
@@ -39,7 +39,7 @@ void print(const std::string& what, const std::string& text) {
 void write_outputs(OutputFiles& files, const cli::RenderRequest& r, const cli::Accel& accel,
                    const Frame& frame, const FrameCost& cost,
                    const cli::SecondaryResult& secondary) {
-  const std::span<const Sphere> leaf_spheres = accel.leaf_spheres();
+  const LeafSpheres leaf_spheres = accel.leaf_spheres();
   for (std::size_t i = 0; i < files.outputs().size(); ++i) {
     const OutputRequest& o = files.outputs()[i];
     files.write(i, [&](FileSink& sink) {

@@ -10,6 +10,7 @@
 #include "bvhlab/io/json.h"
 #include "bvhlab/io/memory.h"
 #include "bvhlab/io/tuned.h"
+#include "bvhlab/pkd/build.h"
 #include "bvhlab/trace/registries.h"
 #include "bvhlab/trace/traversals.h"
 #include "render_help.h"
@@ -22,6 +23,7 @@ std::vector<std::string_view> builder_names() {
   std::vector<std::string_view> names;
   for (const BuilderInfo& b : builders()) names.push_back(b.name);
   for (const BvhBuilderInfo& b : bvh_builders()) names.push_back(b.name);
+  for (const PkdBuilderInfo& b : pkd_builders()) names.push_back(b.name);
   return names;
 }
 
@@ -42,6 +44,9 @@ std::vector<std::string_view> bvh_traversal_names() {
 }
 
 constexpr bool kWithEmbree = BVHLAB_WITH_EMBREE;
+
+/* The P-k-d tree's single rays. */
+constexpr std::string_view kDefaultPkdTraversal = "pkd";
 
 /* Embree's single rays, the default before its packets were registered. */
 constexpr std::string_view kDefaultEmbreeTraversal = "rtcIntersect1";
@@ -129,9 +134,16 @@ void refuse_inapplicable(const Options& opt, const RenderRequest& r) {
     if (opt.given(option)) throw UsageError("--" + option + " does not apply: " + why);
   };
   if (r.embree) refuse("builder", "--embree builds Embree's own tree");
-  if (r.builder == nullptr || r.embree) {
+  if (r.builder == nullptr || r.embree)
     refuse("slab", tree + " has its own box test; --slab chooses the homework tree's");
-    refuse("cutoff", "the insertion-sort breakpoint is the homework builders', not " + tree + "'s");
+  if ((r.builder == nullptr && r.pkd_builder == nullptr) || r.embree)
+    refuse("cutoff",
+           "the insertion-sort breakpoint is the homework builders' and the P-k-d "
+           "tree's, not " +
+               tree + "'s");
+  if (r.pkd_builder != nullptr && !r.embree) {
+    refuse("heatmap", "it counts box tests, and the P-k-d tree tests none");
+    refuse("secondary-heatmap", "it counts box tests, and the P-k-d tree tests none");
   }
   if (r.bvh_builder == nullptr || r.embree)
     refuse("leaf-size", "leaves of several spheres are explicit BVHs', not " + tree + "'s");
@@ -143,11 +155,15 @@ void refuse_inapplicable(const Options& opt, const RenderRequest& r) {
   if (!opt.given("hierarchy")) refuse("levels", "it chooses what --hierarchy draws");
 }
 
-/* Peak bytes a sphere while building, by structure: the homework tree's slot and leaf sphere;
+/* Peak bytes a sphere while building, by structure: the P-k-d tree's node, its radius where they
+   differ and each thread's copy of a subtree (a byte a sphere, at most a whole copy); the
+   homework tree's slot and leaf sphere;
    a BVH's input boxes, builder's scratch, nodes (up to two a sphere with leaves of one), ids,
    leaf spheres and 8-wide copy; Embree's scene copy and its own tree, allowed generously. */
 uint64_t bytes_per_sphere(const RenderRequest& r) {
   if (r.embree) return 16 + 112;
+  if (r.pkd_builder != nullptr)
+    return sizeof(PkdNode) + sizeof(float) + uint64_t(std::min(r.threads, 16));
   if (r.bvh_builder != nullptr)
     return 24 + r.bvh_builder->scratch_bytes_per_prim + 64 + 4 + 16 + 40;
   return kCompleteTreeBytesPerSphere;
@@ -186,8 +202,10 @@ std::unique_ptr<Options> render_options() {
   o->value("traversal", "", "NAME",
            "traversal: " + comma_list(traversal_names()) + " for the homework's tree (default " +
                std::string(kDefaultTraversal) + "); " + comma_list(bvh_traversal_names()) +
-               " for an explicit BVH (default packet16); " + comma_list(kEmbreeTraversals) +
-               " with --embree (default " + std::string(kDefaultEmbreeTraversal) + ")");
+               " for an explicit BVH (default packet16); " + comma_list(names_of({TreeKind::pkd})) +
+               " for the P-k-d tree (default " + std::string(kDefaultPkdTraversal) + "); " +
+               comma_list(kEmbreeTraversals) + " with --embree (default " +
+               std::string(kDefaultEmbreeTraversal) + ")");
   o->value("slab", std::string(kDefaultSlab), "NAME",
            "the homework's tree's box test: " + comma_list(slab_names()));
   o->value("threads", "1", "N",
@@ -213,6 +231,7 @@ RenderRequest render_request(const Options& opt) {
   r.builder_name = opt.text("builder");
   r.builder = find_builder(r.builder_name);
   r.bvh_builder = find_bvh_builder(r.builder_name);
+  r.pkd_builder = find_pkd_builder(r.builder_name);
   r.embree = opt.given("embree");
   r.traversal = opt.text("traversal");
   refuse_inapplicable(opt, r);
@@ -220,6 +239,9 @@ RenderRequest render_request(const Options& opt) {
     r.builder = nullptr, r.bvh_builder = nullptr, r.builder_name = "embree";
     if (r.traversal.empty()) r.traversal = kDefaultEmbreeTraversal;
     require_known("traversal", r.traversal, kEmbreeTraversals);
+  } else if (r.pkd_builder != nullptr) {
+    if (r.traversal.empty()) r.traversal = kDefaultPkdTraversal;
+    require_known("traversal", r.traversal, names_of({TreeKind::pkd}));
   } else if (r.bvh_builder != nullptr) {
     if (r.traversal.empty()) r.traversal = "packet16";
     require_known("traversal", r.traversal, bvh_traversal_names());

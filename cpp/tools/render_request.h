@@ -11,6 +11,7 @@
 #include "bvhlab/homework/build.h"
 #include "bvhlab/homework/traverse.h"
 #include "bvhlab/io/atomic_file.h"
+#include "bvhlab/pkd/build.h"
 #include "bvhlab/scene/scene_family.h"
 #include "cli/options.h"
 #include "secondary_request.h"
@@ -25,6 +26,7 @@ struct RenderRequest {
   std::string builder_name;
   const BuilderInfo* builder = nullptr;        /* the homework's tree and its variants, or */
   const BvhBuilderInfo* bvh_builder = nullptr; /* an explicit BVH, or */
+  const PkdBuilderInfo* pkd_builder = nullptr; /* the P-k-d tree, or */
   bool embree = false;                         /* Intel Embree */
   BuildConfig config;
   BvhConfig bvh_config;

@@ -112,8 +112,7 @@ void encode(FileSink& sink, const std::filesystem::path& format_of, const OIIO::
 constexpr Vec3 kBackground{0.08f, 0.08f, 0.1f};
 
 /* The shaded render as an RGB float image. */
-OIIO::ImageBuf shade(const Frame& frame, std::span<const Sphere> leaf_spheres,
-                     const Camera& camera) {
+OIIO::ImageBuf shade(const Frame& frame, const LeafSpheres& leaf_spheres, const Camera& camera) {
   OIIO::ImageBuf image(OIIO::ImageSpec(frame.width, frame.height, 3, OIIO::TypeDesc::FLOAT));
   for (int y = 0; y < frame.height; ++y) {
     for (int x = 0; x < frame.width; ++x) {
@@ -121,7 +120,7 @@ OIIO::ImageBuf shade(const Frame& frame, std::span<const Sphere> leaf_spheres,
       Vec3 rgb = kBackground;
       if (hit.prim != kNoHit) {
         const Ray ray = camera.primary_ray(x, y);
-        const Sphere& s = leaf_spheres[hit.leaf];
+        const Sphere s = leaf_spheres[hit.leaf];
         const Vec3 normal = (1.0f / s.radius) * (ray.origin + hit.t * ray.dir - s.center);
         const float light = 0.15f + 0.85f * std::max(0.0f, -dot(normal, ray.dir));
         rgb = light * index_colour(hit.prim);
@@ -201,12 +200,12 @@ std::string image_extension_problem(const std::filesystem::path& path) {
 }
 
 void write_render(FileSink& sink, const std::filesystem::path& format_of, const Frame& frame,
-                  std::span<const Sphere> leaf_spheres, const Camera& camera) {
+                  const LeafSpheres& leaf_spheres, const Camera& camera) {
   encode(sink, format_of, shade(frame, leaf_spheres, camera));
 }
 
 void write_hierarchy(FileSink& sink, const std::filesystem::path& format_of, const Frame& frame,
-                     std::span<const Sphere> leaf_spheres, const Camera& camera,
+                     const LeafSpheres& leaf_spheres, const Camera& camera,
                      std::span<const Node> nodes, std::span<const int> depths) {
   OIIO::ImageBuf image = shade(frame, leaf_spheres, camera);
   OIIO::ImageBufAlgo::mul(image, image, 0.35f);

@@ -12,6 +12,7 @@
 #include "bvhlab/geom/sphere.h"
 #include "bvhlab/homework/node.h"
 #include "bvhlab/io/file_sink.h"
+#include "bvhlab/trace/leaf_spheres.h"
 #include "bvhlab/trace/trace.h"
 
 namespace bvhlab {
@@ -26,7 +27,7 @@ std::string image_extension_problem(const std::filesystem::path& path);
 /* Each sphere a colour of its own (from its scene index), lit from the eye; misses dark grey.
    Throws std::runtime_error with the encoder's message when it fails. */
 void write_render(FileSink& sink, const std::filesystem::path& format_of, const Frame& frame,
-                  std::span<const Sphere> leaf_spheres, const Camera& camera);
+                  const LeafSpheres& leaf_spheres, const Camera& camera);
 
 /* Per-pixel counts through OIIO's perceptually uniform "inferno" colour map, 0 black and
    `scale_max` bright yellow; when 0, the image's 99.5th percentile, so that a few outlying
@@ -44,7 +45,7 @@ void write_occlusion(FileSink& sink, const std::filesystem::path& format_of,
    tree's nodes at the given depths (0 is the root) drawn over it, one colour per depth in
    the order given (yellow, cyan, pink, green). */
 void write_hierarchy(FileSink& sink, const std::filesystem::path& format_of, const Frame& frame,
-                     std::span<const Sphere> leaf_spheres, const Camera& camera,
+                     const LeafSpheres& leaf_spheres, const Camera& camera,
                      std::span<const Node> nodes, std::span<const int> depths);
 
 }  // namespace bvhlab

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
+#include <mutex>
 #include <set>
 #include <string>
 #include <vector>
@@ -165,6 +167,67 @@ TEST(PkdBuild, TheSameTreeOnAnyThreadCountAndBreakpoint) {
     for (std::size_t i = 0; i < one.nodes.size(); ++i)
       ASSERT_EQ(by_insertion.nodes[i].word, one.nodes[i].word) << "cutoff 1, node " << i;
   }
+}
+
+TEST(PkdBuild, ItsWorkIsEverySplitsSubtree) {
+  for (const uint64_t n : {0, 1, 2, 3, 4, 7, 8, 100, 1023, 1024, 4097}) {
+    uint64_t work = 0;
+    for (uint64_t i = 0; 2 * i + 1 < n; ++i) work += pkd_subtree_size(i, n);
+    EXPECT_EQ(pkd_build_work(n), work) << "n " << n;
+  }
+}
+
+TEST(PkdBuild, ProgressIsToldInStepsToTheEnd) {
+  for (const int threads : {1, 2}) {
+    std::mutex m;
+    std::map<std::string, std::vector<int>> told;
+    const PkdProgress progress = [&](std::string_view stage, int percent) {
+      const std::lock_guard lock(m);
+      told[std::string(stage)].push_back(percent);
+    };
+    const uint64_t n = 300'000;  // subtrees above the reporting grain and below it
+    const PkdTree tree = make_pkd_tree(
+        n,
+        [](uint64_t i) {
+          return Sphere{{float(i % 1000), float(i % 977), float(i)}, 0.1f};
+        },
+        {PkdSplit::cycling, kDefaultCutoff, threads}, progress);
+    ASSERT_EQ(tree.nodes.size(), n);
+    const std::vector<int> steps{10, 20, 30, 40, 50, 60, 70, 80, 90, 100};
+    for (const std::string stage : {"making the spheres", "building"}) {
+      std::vector<int> got = told[stage];
+      std::sort(got.begin(), got.end());
+      EXPECT_EQ(got, steps) << stage << ", " << threads << " threads";
+    }
+    EXPECT_EQ(told.size(), 2u);
+  }
+}
+
+TEST(PkdBuild, SpheresMadeStraightIntoTheNodesGiveTheSameTree) {
+  for (const SceneFamily& family : scene_families()) {
+    const Scene scene = make_scene(family, 5000);
+    const SceneParams params = family.params(5000, kDefaultSeed);
+    const PkdTree from_array = make_pkd_tree(scene.spheres, {PkdSplit::cycling, 8, 2});
+    const PkdTree made = make_pkd_tree(5000, [&](uint64_t i) { return family.sphere(params, i); },
+                                       {PkdSplit::cycling, 8, 2});
+    ASSERT_EQ(made.nodes.size(), from_array.nodes.size());
+    for (std::size_t i = 0; i < made.nodes.size(); ++i)
+      ASSERT_EQ(made.nodes[i].word, from_array.nodes[i].word) << family.name << " node " << i;
+    EXPECT_EQ(made.radius, from_array.radius);
+    EXPECT_EQ(made.radii.size(), from_array.radii.size());
+    EXPECT_TRUE(std::equal(made.subtree_radius.begin(), made.subtree_radius.end(),
+                           from_array.subtree_radius.begin(), from_array.subtree_radius.end()));
+    expect_pkd_tree(made, scene.spheres, std::string(family.name) + " made");
+  }
+}
+
+TEST(PkdBuild, TheRegistryNamesBothSplits) {
+  ASSERT_NE(find_pkd_builder("pkd"), nullptr);
+  EXPECT_EQ(find_pkd_builder("pkd")->split, PkdSplit::cycling);
+  EXPECT_EQ(pkd_builders().front().name, "pkd");
+  ASSERT_NE(find_pkd_builder("pkd_longest"), nullptr);
+  EXPECT_EQ(find_pkd_builder("pkd_longest")->split, PkdSplit::longest);
+  EXPECT_EQ(find_pkd_builder("homework"), nullptr);
 }
 
 }  // namespace

@@ -46,6 +46,30 @@ inline void clip_to_bounds(const Aabb& box, const RayInv& r, float& t0, float& t
   t1 = std::min(t1, hi * (hi >= 0.0f ? 1.0f + kPkdSlack : 1.0f - kPkdSlack));
 }
 
+/* A node's split plane s as its children's spheres bound it: the left subtree's reach at most
+   `upper` above it, the right's at most `lower` below, widened by the slack. */
+struct PkdPlanes {
+  float upper, lower;
+};
+inline PkdPlanes widened_planes(float s, float left_reach, float right_reach) {
+  return {s + left_reach + kPkdSlack * (std::fabs(s) + left_reach),
+          s - right_reach - kPkdSlack * (std::fabs(s) + right_reach)};
+}
+
+/* Along a ray not parallel to the plane, rising (the ray's sign 0 on the axis, the left child
+   near) or falling: the t at which it leaves the near child's side and at which it enters the
+   far one's, widened by the slack on the scale of `reach`. */
+struct PkdCrossing {
+  float near_end, far_start;
+};
+inline PkdCrossing cross_planes(PkdPlanes planes, float o, float inv_dir, bool rising,
+                                float reach) {
+  const float leaves_near = ((rising ? planes.upper : planes.lower) - o) * inv_dir;
+  const float enters_far = ((rising ? planes.lower : planes.upper) - o) * inv_dir;
+  return {leaves_near + kPkdSlack * (std::fabs(leaves_near) + reach),
+          enters_far - kPkdSlack * (std::fabs(enters_far) + reach)};
+}
+
 template <Query query, class Stats>
 Hit trace_pkd(const PkdView& tree, const Ray& ray, Stats& stats) {
   const uint64_t n = tree.nodes.size();
@@ -73,15 +97,13 @@ Hit trace_pkd(const PkdView& tree, const Ray& ray, Stats& stats) {
         if constexpr (query == Query::any) return best;
       }
       const int axis = tree.axis(node);
-      const float s = p.center[axis];
       const uint64_t left = 2 * node + 1, right = left + 1;
       const float left_reach = tree.reach_of(left, reach),
                   right_reach = tree.reach_of(right, reach);
-      const float upper = s + left_reach + kPkdSlack * (std::fabs(s) + left_reach);
-      const float lower = s - right_reach - kPkdSlack * (std::fabs(s) + right_reach);
+      const PkdPlanes planes = widened_planes(p.center[axis], left_reach, right_reach);
       const float o = inv.origin[axis];
       if (inv.dir[axis] == 0.0f) {  // parallel to the plane: a side holds the ray or it does not
-        const bool in_left = o <= upper, in_right = o >= lower;
+        const bool in_left = o <= planes.upper, in_right = o >= planes.lower;
         if (in_left && in_right && right < n) stack[top++] = {right, t0, t1, right_reach};
         node = in_left ? left : in_right ? right : n;
         reach = in_left ? left_reach : right_reach;
@@ -89,16 +111,13 @@ Hit trace_pkd(const PkdView& tree, const Ray& ray, Stats& stats) {
       }
       // Where the ray leaves the near child's side and enters the far one's, in its own order.
       const bool rising = inv.sign[axis] == 0;
-      const float leaves_near = ((rising ? upper : lower) - o) * inv.inv_dir[axis];
-      const float enters_far = ((rising ? lower : upper) - o) * inv.inv_dir[axis];
-      const float near_end = leaves_near + kPkdSlack * (std::fabs(leaves_near) + reach);
-      const float far_start = enters_far - kPkdSlack * (std::fabs(enters_far) + reach);
+      const PkdCrossing c = cross_planes(planes, o, inv.inv_dir[axis], rising, reach);
       const uint64_t far = rising ? right : left;
-      if (far < n && !(far_start > t1))  // NaN, 0 * inf on a plane, keeps the far child
-        stack[top++] = {far, std::max(t0, far_start), t1, rising ? right_reach : left_reach};
+      if (far < n && !(c.far_start > t1))  // NaN, 0 * inf on a plane, keeps the far child
+        stack[top++] = {far, std::max(t0, c.far_start), t1, rising ? right_reach : left_reach};
       node = rising ? left : right;
       reach = rising ? left_reach : right_reach;
-      t1 = std::min(t1, near_end);
+      t1 = std::min(t1, c.near_end);
     }
     if (top == 0) return best;
     const Pending& next = stack[--top];

@@ -9,6 +9,7 @@
 #include "bvhlab/pkd/build.h"
 #include "bvhlab/scene/scene_family.h"
 #include "bvhlab/testing/testing.h"
+#include "bvhlab/trace/traversals.h"
 
 namespace bvhlab {
 namespace {
@@ -29,6 +30,32 @@ std::vector<Hit> trace_all(const PkdView& tree, std::span<const Ray> rays, Query
     }
   }
   return hits;
+}
+
+/* Every registered line of the P-k-d tree this CPU runs (the packets, timed and counted) finds
+   the single-ray traversal's nearest hits bit for bit, node included, and a hit for any-hit
+   exactly where there is one. */
+void expect_every_line_as_the_single_ray(const PkdTree& tree, std::span<const Ray> rays,
+                                         std::span<const Hit> single, const std::string& what) {
+  const TreeView view{tree.view()};
+  for (const Traversal* line : test::lines_of(TreeKind::pkd)) {
+    if (!line->supported()) continue;
+    std::vector<TraversalStats> stats;
+    for (const std::vector<Hit>& got :
+         {test::trace_all(*line, view, rays),
+          test::trace_all_counted(*line, view, rays, Query::closest, stats)})
+      for (std::size_t i = 0; i < rays.size(); ++i) {
+        ASSERT_EQ(got[i].prim, single[i].prim) << what << " " << line->name << " ray " << i;
+        ASSERT_EQ(got[i].leaf, single[i].leaf) << what << " " << line->name << " ray " << i;
+        if (got[i].prim != kNoHit) {
+          ASSERT_EQ(got[i].t, single[i].t) << what << " " << line->name << " ray " << i;
+        }
+      }
+    const std::vector<Hit> any = test::trace_all(*line, view, rays, Query::any);
+    for (std::size_t i = 0; i < rays.size(); ++i)
+      ASSERT_EQ(any[i].prim == kNoHit, single[i].prim == kNoHit)
+          << what << " " << line->name << " any-hit, ray " << i;
+  }
 }
 
 /* The float brute force bit for bit (sphere and t), and the double one except where the ray is
@@ -61,6 +88,7 @@ void expect_brute_force(std::span<const Sphere> spheres, const PkdTree& tree,
   }
   EXPECT_EQ(failures, 0) << what;
   EXPECT_LE(ill, int(rays.size()) / 500) << what << ": too many rays excused as ill-conditioned";
+  expect_every_line_as_the_single_ray(tree, rays, timed, what);
 }
 
 std::vector<Ray> test_rays(std::span<const Sphere> spheres, uint64_t seed) {

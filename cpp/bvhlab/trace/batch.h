@@ -8,9 +8,11 @@
 #include <cstddef>
 #include <span>
 #include <string_view>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
+#include "bvhlab/bvh/packet/packet.h"
 #include "bvhlab/bvh/traverse.h"
 #include "bvhlab/bvh/wide/traverse.h"
 #include "bvhlab/homework/traverse.h"
@@ -107,6 +109,55 @@ struct EachRay {
         hits[i] = query == Query::closest
                       ? One::template trace<Query::closest>(view, rays[i], stats[i])
                       : One::template trace<Query::any>(view, rays[i], stats[i]);
+    });
+  }
+};
+
+/* Lanes that hold a ray to trace: those of `lanes` whose interval is not empty. */
+inline LaneMask lanes_to_trace(std::span<const Ray> lanes) {
+  LaneMask valid = 0;
+  for (std::size_t l = 0; l < lanes.size(); ++l)
+    valid |= lanes[l].tmin <= lanes[l].tmax ? LaneMask{1} << l : 0;
+  return valid;
+}
+
+/* The batch functions of a 16-ray packet traversal of View, `Packets::trace<Query, Stats>(view,
+   packet, hits, stats)` (Stats NoStats when timed, PacketStats when counted): 16 consecutive
+   rays a packet, the last maybe short, chunks of whole packets shared among threads. Each query
+   and each Stats is its own instantiation, so the timed one copies no counts. */
+template <class View, class Packets>
+struct EachPacket {
+  static void trace(const TreeView& tree, std::span<const Ray> rays, Query query,
+                    std::span<Hit> hits, int threads) {
+    if (query == Query::closest)
+      return batch<Query::closest, NoStats>(tree, rays, hits, {}, threads);
+    batch<Query::any, NoStats>(tree, rays, hits, {}, threads);
+  }
+  static void counted(const TreeView& tree, std::span<const Ray> rays, Query query,
+                      std::span<Hit> hits, std::span<TraversalStats> stats, int threads) {
+    if (query == Query::closest)
+      return batch<Query::closest, PacketStats>(tree, rays, hits, stats, threads);
+    batch<Query::any, PacketStats>(tree, rays, hits, stats, threads);
+  }
+
+ private:
+  template <Query query, class Stats>
+  static void batch(const TreeView& tree, std::span<const Ray> rays, std::span<Hit> hits,
+                    std::span<TraversalStats> stats, int threads) {
+    const View& view = std::get<View>(tree);
+    for_each_chunk(rays.size(), threads, [&](std::size_t first, std::size_t n) {
+      for (std::size_t i = first; i < first + n; i += kPacketSize) {
+        const std::span<const Ray> lanes =
+            rays.subspan(i, std::min<std::size_t>(kPacketSize, first + n - i));
+        const RayPacket p(lanes, lanes_to_trace(lanes));
+        PacketHits best(p);
+        Stats lane_stats{};
+        Packets::template trace<query, Stats>(view, p, best, lane_stats);
+        for (std::size_t l = 0; l < lanes.size(); ++l) {
+          hits[i + l] = best[int(l)];
+          if constexpr (!std::is_same_v<Stats, NoStats>) stats[i + l] = lane_stats.lane[l];
+        }
+      }
     });
   }
 };

@@ -35,7 +35,7 @@ float origin_offset(const Sphere& s, float scene_radius) {
   return std::max(1e-3f * std::min(s.radius, scene_radius), std::ldexp(coordinates, -22));
 }
 
-std::vector<Ray> diffuse_rays(std::span<const Sphere> leaf_spheres, const Camera& camera,
+std::vector<Ray> diffuse_rays(const LeafSpheres& leaf_spheres, const Camera& camera,
                               std::span<const Hit> image, int spp, int row_stride) {
   if (spp < 1) throw std::invalid_argument("diffuse rays: spp must be at least 1");
   if (row_stride < 1) throw std::invalid_argument("diffuse rays: row_stride must be at least 1");
@@ -56,7 +56,7 @@ std::vector<Ray> diffuse_rays(std::span<const Sphere> leaf_spheres, const Camera
       }
       if (h.leaf >= leaf_spheres.size())
         throw std::logic_error("diffuse rays: a primary hit names no sphere of the tree");
-      const Sphere& s = leaf_spheres[h.leaf];
+      const Sphere s = leaf_spheres[h.leaf];
       const Ray primary = camera.primary_ray(x, y);
       const Vec3 p = primary.origin + h.t * primary.dir;
       const Vec3 n = outward_normal(s, p);

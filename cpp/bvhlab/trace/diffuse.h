@@ -17,6 +17,7 @@
 #include "bvhlab/geom/hit.h"
 #include "bvhlab/geom/ray.h"
 #include "bvhlab/geom/sphere.h"
+#include "bvhlab/trace/leaf_spheres.h"
 
 namespace bvhlab {
 
@@ -44,7 +45,7 @@ float origin_offset(const Sphere& s, float scene_radius);
    only the rays from rows y % row_stride == 0: the very rays the whole image has there (the
    uniforms of the rows between are drawn and dropped), a systematic sample of a render too long to
    time whole. */
-std::vector<Ray> diffuse_rays(std::span<const Sphere> leaf_spheres, const Camera& camera,
+std::vector<Ray> diffuse_rays(const LeafSpheres& leaf_spheres, const Camera& camera,
                               std::span<const Hit> image, int spp, int row_stride = 1);
 
 }  // namespace bvhlab

@@ -4,6 +4,7 @@
 
 #include "bvhlab/bvh/bvh.h"
 #include "bvhlab/homework/build.h"
+#include "bvhlab/pkd/build.h"
 #include "bvhlab/scene/scene_family.h"
 #include "bvhlab/trace/traversals.h"
 
@@ -30,6 +31,7 @@ std::vector<std::string_view> names_of(const Entries& entries) {
 std::vector<std::pair<std::string, std::string>> registry_names() {
   return {{"bvhlab_builders", joined(names_of(builders()))},
           {"bvhlab_bvh_builders", joined(names_of(bvh_builders()))},
+          {"bvhlab_pkd_builders", joined(names_of(pkd_builders()))},
           {"bvhlab_traversals", joined(all_traversal_names())},
           {"bvhlab_packet_traversals", joined(all_packet_traversal_names())},
           {"bvhlab_slabs", joined(slab_names())},

@@ -32,9 +32,10 @@ TEST(Registries, EveryKeyIsCommaSeparatedNamesEachOnce) {
     for (const std::string& item : items)
       EXPECT_TRUE(!item.empty() && item.find(' ') == std::string::npos) << key << ": " << names;
   }
-  EXPECT_EQ(keys, (std::set<std::string>{"bvhlab_builders", "bvhlab_bvh_builders",
-                                         "bvhlab_traversals", "bvhlab_packet_traversals",
-                                         "bvhlab_slabs", "bvhlab_scene_families"}));
+  EXPECT_EQ(keys,
+            (std::set<std::string>{"bvhlab_builders", "bvhlab_bvh_builders", "bvhlab_pkd_builders",
+                                   "bvhlab_traversals", "bvhlab_packet_traversals", "bvhlab_slabs",
+                                   "bvhlab_scene_families"}));
 }
 
 // The packet traversals recorded are the registry's lines that trace packets, in its order.

@@ -10,6 +10,7 @@
 #include "bvhlab/geom/slab.h"
 #include "bvhlab/homework/traverse_recursive.h"
 #include "bvhlab/homework/traverse_stack.h"
+#include "bvhlab/pkd/packet_traverse.h"
 #include "bvhlab/pkd/traverse.h"
 #include "bvhlab/trace/sorted.h"
 #include "bvhlab/util/cpu_features.h"
@@ -122,14 +123,20 @@ std::vector<Traversal> make_table() {
                true, cpu_has_avx2, trace_wide8_avx2, count_wide8_avx2});
   t.push_back({"wide8_scalar", TreeKind::wide_bvh, 1, "williams", false, "wide8", kClosestAndAny,
                true, cpu_has_any, trace_wide8_scalar, count_wide8_scalar});
-  t.push_back({"pkd", TreeKind::pkd, 1, "planes", false, "", kClosestAndAny, true, cpu_has_any,
-               &EachRay<PkdView, Pkd>::trace, &EachRay<PkdView, Pkd>::counted});
 #if BVHLAB_WITH_EMBREE
   t.push_back({"rtcIntersect16", TreeKind::embree, 16, "embree", false, "", kClosestAndAny, true,
                cpu_has_any, embree_trace16, nullptr, embree_image16});
   t.push_back({"rtcIntersect1", TreeKind::embree, 1, "embree", false, "", kClosestAndAny, true,
                cpu_has_any, embree_trace1, nullptr, embree_image1});
 #endif
+  t.push_back({"pkd", TreeKind::pkd, 1, "planes", false, "", kClosestAndAny, true, cpu_has_any,
+               &EachRay<PkdView, Pkd>::trace, &EachRay<PkdView, Pkd>::counted});
+  t.push_back({"pkd_packet16_avx512", TreeKind::pkd, 16, "planes", false, "pkd_packet16",
+               kClosestAndAny, true, cpu_has_avx512, trace_pkd_packet16_avx512,
+               count_pkd_packet16_avx512});
+  t.push_back({"pkd_packet16_scalar", TreeKind::pkd, 16, "planes", false, "pkd_packet16",
+               kClosestAndAny, true, cpu_has_any, trace_pkd_packet16_scalar,
+               count_pkd_packet16_scalar});
   return t;
 }
 

@@ -117,10 +117,10 @@ TEST(TraversalRegistry, PacketLinesAreThoseThatTraceRaysTogether) {
     EXPECT_EQ(t.traces_packets(), t.rays_per_packet > 1) << t.name;
     // A batch is cut into chunks of whole packets.
     EXPECT_EQ(kBatchChunk % std::size_t(t.rays_per_packet), 0u) << t.name;
-    // The packet16 lines, sorted or not, and Embree's rtcIntersect16 trace 16 rays together; no
-    // other line does.
-    const bool sixteen =
-        t.alias == "packet16" || t.alias == "sorted_packet16" || t.name == "rtcIntersect16";
+    // The packet16 lines, sorted or not, the P-k-d tree's and Embree's rtcIntersect16 trace 16
+    // rays together; no other line does.
+    const bool sixteen = t.alias == "packet16" || t.alias == "sorted_packet16" ||
+                         t.alias == "pkd_packet16" || t.name == "rtcIntersect16";
     EXPECT_EQ(t.rays_per_packet, sixteen ? 16 : 1) << t.name;
   }
   EXPECT_EQ(packet_traversal_names(TreeKind::bvh),
@@ -133,7 +133,9 @@ TEST(TraversalRegistry, PacketLinesAreThoseThatTraceRaysTogether) {
        {TreeKind::homework, TreeKind::bvh, TreeKind::wide_bvh, TreeKind::embree, TreeKind::pkd})
     for (const std::string_view name : packet_traversal_names(k)) every_kind.push_back(name);
   EXPECT_EQ(all_packet_traversal_names(), every_kind);
-  EXPECT_EQ(every_kind.size(), BVHLAB_WITH_EMBREE ? 5u : 4u);
+  EXPECT_EQ(packet_traversal_names(TreeKind::pkd),
+            (std::vector<std::string_view>{"pkd_packet16_avx512", "pkd_packet16_scalar"}));
+  EXPECT_EQ(every_kind.size(), BVHLAB_WITH_EMBREE ? 7u : 6u);
 }
 
 /* Rays and both brute forces' answers over one scene, made once per size. */

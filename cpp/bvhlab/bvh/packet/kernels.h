@@ -70,55 +70,69 @@ struct PacketAvx512 {
     return _mm512_mask_cmp_ps_mask(__mmask16(mask), lo, hi, _CMP_LE_OQ);
   }
 
+  /* The rays of a packet and their nearest hits so far, held in registers across sphere tests. */
+  struct Lanes {
+    __m512 ox, oy, oz, dx, dy, dz, tmin;
+    __m512 best_t;
+    __m512i best_prim, best_leaf;
+  };
+  BVHLAB_AVX512 static Lanes load(const RayPacket& p, const PacketHits& best) {
+    return {_mm512_load_ps(p.origin[0]), _mm512_load_ps(p.origin[1]), _mm512_load_ps(p.origin[2]),
+            _mm512_load_ps(p.dir[0]),    _mm512_load_ps(p.dir[1]),    _mm512_load_ps(p.dir[2]),
+            _mm512_load_ps(p.tmin),      _mm512_load_ps(best.t),      _mm512_load_si512(best.prim),
+            _mm512_load_si512(best.leaf)};
+  }
+  BVHLAB_AVX512 static void store(const Lanes& lanes, PacketHits& best) {
+    _mm512_store_ps(best.t, lanes.best_t);
+    _mm512_store_si512(best.prim, lanes.best_prim);
+    _mm512_store_si512(best.leaf, lanes.best_leaf);
+  }
+
   /* sphere.h's intersect, lane by lane: the same operations in the same order (dot products
      summed x, y, then z; std::min(t0, t1) is minps(t1, t0) and std::max(t0, t1) maxps(t1, t0),
-     NaN included), then hit.h's rule per lane. */
+     NaN included), then hit.h's rule per lane, for the lanes of `mask`. */
+  BVHLAB_AVX512 static void sphere(const Sphere& s, uint32_t prim_id, uint32_t leaf_id,
+                                   LaneMask mask, Lanes& l) {
+    const __m512 sign = _mm512_set1_ps(-0.0f);
+    const __m512 fx = _mm512_sub_ps(l.ox, _mm512_set1_ps(s.center.x));
+    const __m512 fy = _mm512_sub_ps(l.oy, _mm512_set1_ps(s.center.y));
+    const __m512 fz = _mm512_sub_ps(l.oz, _mm512_set1_ps(s.center.z));
+    const __m512 b = bits_xor(dot(fx, fy, fz, l.dx, l.dy, l.dz), sign);
+    const __m512 lx = _mm512_add_ps(fx, _mm512_mul_ps(b, l.dx));
+    const __m512 ly = _mm512_add_ps(fy, _mm512_mul_ps(b, l.dy));
+    const __m512 lz = _mm512_add_ps(fz, _mm512_mul_ps(b, l.dz));
+    const __m512 r2 = _mm512_set1_ps(s.radius * s.radius);
+    const __m512 disc = _mm512_sub_ps(r2, dot(lx, ly, lz, lx, ly, lz));
+    const __mmask16 touches =
+        _mm512_mask_cmp_ps_mask(__mmask16(mask), disc, _mm512_setzero_ps(), _CMP_NLT_UQ);
+    if (touches == 0) return;
+    const __m512 c = _mm512_sub_ps(dot(fx, fy, fz, fx, fy, fz), r2);
+    const __m512 root = sqrt(disc);
+    const __m512 q = _mm512_add_ps(b, copysign(root, b));
+    const __m512 t0 = _mm512_div_ps(c, q), t1 = q;
+    const __m512 near = min(t1, t0), far = max(t1, t0);
+    const __mmask16 near_ok = in_range(near, l.tmin, l.best_t, touches);
+    const __mmask16 far_ok = in_range(far, l.tmin, l.best_t, touches) & ~near_ok;
+    const __m512 t = _mm512_mask_blend_ps(near_ok, far, near);
+    const __mmask16 hit = near_ok | far_ok;
+    if (hit == 0) return;
+    const __m512i prim = _mm512_set1_epi32(int(prim_id));
+    const __mmask16 better = _mm512_mask_cmp_ps_mask(hit, t, l.best_t, _CMP_LT_OQ) |
+                             (_mm512_mask_cmp_ps_mask(hit, t, l.best_t, _CMP_EQ_OQ) &
+                              _mm512_cmplt_epu32_mask(prim, l.best_prim));
+    l.best_t = _mm512_mask_blend_ps(better, l.best_t, t);
+    l.best_prim = _mm512_mask_blend_epi32(better, l.best_prim, prim);
+    l.best_leaf = _mm512_mask_blend_epi32(better, l.best_leaf, _mm512_set1_epi32(int(leaf_id)));
+  }
+
+  /* As PacketScalar::leaf, a sphere at a time in registers. */
   BVHLAB_AVX512 static void leaf(std::span<const uint32_t> prim_ids,
                                  std::span<const Sphere> spheres, uint32_t first, uint32_t count,
                                  const RayPacket& p, LaneMask mask, PacketHits& best) {
-    const __m512 ox = _mm512_load_ps(p.origin[0]), oy = _mm512_load_ps(p.origin[1]),
-                 oz = _mm512_load_ps(p.origin[2]);
-    const __m512 dx = _mm512_load_ps(p.dir[0]), dy = _mm512_load_ps(p.dir[1]),
-                 dz = _mm512_load_ps(p.dir[2]);
-    const __m512 tmin = _mm512_load_ps(p.tmin);
-    const __m512 sign = _mm512_set1_ps(-0.0f);
-    __m512 best_t = _mm512_load_ps(best.t);
-    __m512i best_prim = _mm512_load_si512(best.prim), best_leaf = _mm512_load_si512(best.leaf);
-    for (uint32_t i = first; i < first + count; ++i) {
-      const Sphere& s = spheres[i];
-      const __m512 fx = _mm512_sub_ps(ox, _mm512_set1_ps(s.center.x));
-      const __m512 fy = _mm512_sub_ps(oy, _mm512_set1_ps(s.center.y));
-      const __m512 fz = _mm512_sub_ps(oz, _mm512_set1_ps(s.center.z));
-      const __m512 b = bits_xor(dot(fx, fy, fz, dx, dy, dz), sign);
-      const __m512 lx = _mm512_add_ps(fx, _mm512_mul_ps(b, dx));
-      const __m512 ly = _mm512_add_ps(fy, _mm512_mul_ps(b, dy));
-      const __m512 lz = _mm512_add_ps(fz, _mm512_mul_ps(b, dz));
-      const __m512 r2 = _mm512_set1_ps(s.radius * s.radius);
-      const __m512 disc = _mm512_sub_ps(r2, dot(lx, ly, lz, lx, ly, lz));
-      const __mmask16 touches =
-          _mm512_mask_cmp_ps_mask(__mmask16(mask), disc, _mm512_setzero_ps(), _CMP_NLT_UQ);
-      if (touches == 0) continue;
-      const __m512 c = _mm512_sub_ps(dot(fx, fy, fz, fx, fy, fz), r2);
-      const __m512 root = sqrt(disc);
-      const __m512 q = _mm512_add_ps(b, copysign(root, b));
-      const __m512 t0 = _mm512_div_ps(c, q), t1 = q;
-      const __m512 near = min(t1, t0), far = max(t1, t0);
-      const __mmask16 near_ok = in_range(near, tmin, best_t, touches);
-      const __mmask16 far_ok = in_range(far, tmin, best_t, touches) & ~near_ok;
-      const __m512 t = _mm512_mask_blend_ps(near_ok, far, near);
-      const __mmask16 hit = near_ok | far_ok;
-      if (hit == 0) continue;
-      const __m512i prim = _mm512_set1_epi32(int(prim_ids[i]));
-      const __mmask16 better = _mm512_mask_cmp_ps_mask(hit, t, best_t, _CMP_LT_OQ) |
-                               (_mm512_mask_cmp_ps_mask(hit, t, best_t, _CMP_EQ_OQ) &
-                                _mm512_cmplt_epu32_mask(prim, best_prim));
-      best_t = _mm512_mask_blend_ps(better, best_t, t);
-      best_prim = _mm512_mask_blend_epi32(better, best_prim, prim);
-      best_leaf = _mm512_mask_blend_epi32(better, best_leaf, _mm512_set1_epi32(int(i)));
-    }
-    _mm512_store_ps(best.t, best_t);
-    _mm512_store_si512(best.prim, best_prim);
-    _mm512_store_si512(best.leaf, best_leaf);
+    Lanes lanes = load(p, best);
+    for (uint32_t i = first; i < first + count; ++i)
+      sphere(spheres[i], prim_ids[i], i, mask, lanes);
+    store(lanes, best);
   }
 
  private:

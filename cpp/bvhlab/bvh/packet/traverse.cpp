@@ -84,85 +84,38 @@ inline void trace_packet(const BvhView& bvh, const RayPacket& p, PacketHits& bes
   }
 }
 
-template <Query q>
-void scalar_fast(const BvhView& b, const RayPacket& p, PacketHits& h, NoStats& s) {
-  trace_packet<q, PacketScalar>(b, p, h, s);
-}
-template <Query q>
-void scalar_counted(const BvhView& b, const RayPacket& p, PacketHits& h, PacketStats& s) {
-  trace_packet<q, PacketScalar>(b, p, h, s);
-}
-template <Query q>
-BVHLAB_AVX512 __attribute__((flatten)) void avx512_fast(const BvhView& b, const RayPacket& p,
-                                                        PacketHits& h, NoStats& s) {
-  trace_packet<q, PacketAvx512>(b, p, h, s);
-}
-template <Query q>
-BVHLAB_AVX512 __attribute__((flatten)) void avx512_counted(const BvhView& b, const RayPacket& p,
-                                                           PacketHits& h, PacketStats& s) {
-  trace_packet<q, PacketAvx512>(b, p, h, s);
-}
-
-/* Lanes that hold a ray to trace: those of `lanes` whose interval is not empty. */
-LaneMask lanes_to_trace(std::span<const Ray> lanes) {
-  LaneMask valid = 0;
-  for (std::size_t l = 0; l < lanes.size(); ++l)
-    valid |= lanes[l].tmin <= lanes[l].tmax ? LaneMask{1} << l : 0;
-  return valid;
-}
-
-/* Stats is NoStats on the timed path, PacketStats on the counted one. */
-template <class Stats>
-using PacketFn = void (*)(const BvhView&, const RayPacket&, PacketHits&, Stats&);
-
-/* A batch 16 consecutive rays a packet (the last may be short), chunks of whole packets shared
-   among threads. Each Stats is its own instantiation, so the timed
-   one copies no counts; `stats` is empty on the timed path. */
-template <class Stats, PacketFn<Stats> trace>
-void packet_batch(const TreeView& tree, std::span<const Ray> rays, std::span<Hit> hits,
-                  std::span<TraversalStats> stats, int threads) {
-  const BvhView& bvh = std::get<BvhView>(tree);
-  for_each_chunk(rays.size(), threads, [&](std::size_t first, std::size_t n) {
-    for (std::size_t i = first; i < first + n; i += kPacketSize) {
-      const std::span<const Ray> lanes =
-          rays.subspan(i, std::min<std::size_t>(kPacketSize, first + n - i));
-      const RayPacket p(lanes, lanes_to_trace(lanes));
-      PacketHits best(p);
-      Stats lane_stats{};
-      trace(bvh, p, best, lane_stats);
-      for (std::size_t l = 0; l < lanes.size(); ++l) {
-        hits[i + l] = best[int(l)];
-        if constexpr (!std::is_same_v<Stats, NoStats>) stats[i + l] = lane_stats.lane[l];
-      }
-    }
-  });
-}
+/* The two kernels' traversals, for EachPacket; AVX-512's compiled for it, its kernel inlined. */
+struct Scalar {
+  template <Query q, class Stats>
+  static void trace(const BvhView& b, const RayPacket& p, PacketHits& h, Stats& s) {
+    trace_packet<q, PacketScalar>(b, p, h, s);
+  }
+};
+struct Avx512 {
+  template <Query q, class Stats>
+  BVHLAB_AVX512 __attribute__((flatten)) static void trace(const BvhView& b, const RayPacket& p,
+                                                           PacketHits& h, Stats& s) {
+    trace_packet<q, PacketAvx512>(b, p, h, s);
+  }
+};
 
 }  // namespace
 
 void trace_packet16_avx512(const TreeView& t, std::span<const Ray> r, Query q, std::span<Hit> h,
                            int threads) {
-  if (q == Query::closest)
-    return packet_batch<NoStats, avx512_fast<Query::closest>>(t, r, h, {}, threads);
-  packet_batch<NoStats, avx512_fast<Query::any>>(t, r, h, {}, threads);
+  EachPacket<BvhView, Avx512>::trace(t, r, q, h, threads);
 }
 void count_packet16_avx512(const TreeView& t, std::span<const Ray> r, Query q, std::span<Hit> h,
                            std::span<TraversalStats> s, int threads) {
-  if (q == Query::closest)
-    return packet_batch<PacketStats, avx512_counted<Query::closest>>(t, r, h, s, threads);
-  packet_batch<PacketStats, avx512_counted<Query::any>>(t, r, h, s, threads);
+  EachPacket<BvhView, Avx512>::counted(t, r, q, h, s, threads);
 }
 void trace_packet16_scalar(const TreeView& t, std::span<const Ray> r, Query q, std::span<Hit> h,
                            int threads) {
-  if (q == Query::closest)
-    return packet_batch<NoStats, scalar_fast<Query::closest>>(t, r, h, {}, threads);
-  packet_batch<NoStats, scalar_fast<Query::any>>(t, r, h, {}, threads);
+  EachPacket<BvhView, Scalar>::trace(t, r, q, h, threads);
 }
 void count_packet16_scalar(const TreeView& t, std::span<const Ray> r, Query q, std::span<Hit> h,
                            std::span<TraversalStats> s, int threads) {
-  if (q == Query::closest)
-    return packet_batch<PacketStats, scalar_counted<Query::closest>>(t, r, h, s, threads);
-  packet_batch<PacketStats, scalar_counted<Query::any>>(t, r, h, s, threads);
+  EachPacket<BvhView, Scalar>::counted(t, r, q, h, s, threads);
 }
 
 }  // namespace bvhlab

@@ -75,6 +75,7 @@ endif()
 bvhlab_own_target(bvhlab_traversals)
 
 add_executable(bvhlab-render tools/bvhlab_render.cpp tools/accel.cpp tools/render_request.cpp
+               tools/render_memory.cpp
                tools/secondary_request.cpp tools/secondary_trace.cpp)
 target_link_libraries(bvhlab-render PRIVATE bvhlab_io bvhlab_traversals bvhlab_cli bvhlab_build_info
                       $<TARGET_NAME_IF_EXISTS:bvhlab_embree>)

@@ -76,7 +76,7 @@ def test_a_long_build_tells_its_progress() -> None:
     steps = [f"{p}%" for p in range(10, 101, 10)]
     for stage in ("making the spheres", "building"):
         told = [line.rsplit(" ", 1)[1] for line in lines if f"P-k-d tree: {stage} " in line]
-        assert sorted(told, key=lambda s: int(s[:-1])) == steps, result.stderr
+        assert told == steps, result.stderr
     assert len(lines) == 20 and all(line.startswith("bvhlab-render: ") for line in lines)
     assert json.loads(result.stdout)["spheres"] == 10000000
 

@@ -8,12 +8,12 @@
 #include "bvhlab/io/file_sink.h"
 #include "bvhlab/io/image.h"
 #include "bvhlab/io/json.h"
-#include "bvhlab/io/memory.h"
 #include "bvhlab/io/tuned.h"
 #include "bvhlab/pkd/build.h"
 #include "bvhlab/trace/registries.h"
 #include "bvhlab/trace/traversals.h"
 #include "render_help.h"
+#include "render_memory.h"
 
 namespace bvhlab::cli {
 
@@ -155,27 +155,14 @@ void refuse_inapplicable(const Options& opt, const RenderRequest& r) {
   if (!opt.given("hierarchy")) refuse("levels", "it chooses what --hierarchy draws");
 }
 
-/* Peak bytes a sphere while building, by structure: the P-k-d tree's node, its radius where they
-   differ and each thread's copy of a subtree (a byte a sphere, at most a whole copy); the
-   homework tree's slot and leaf sphere;
-   a BVH's input boxes, builder's scratch, nodes (up to two a sphere with leaves of one), ids,
-   leaf spheres and 8-wide copy; Embree's scene copy and its own tree, allowed generously. */
-uint64_t bytes_per_sphere(const RenderRequest& r) {
-  if (r.embree) return 16 + 112;
-  if (r.pkd_builder != nullptr)
-    return sizeof(PkdNode) + sizeof(float) + uint64_t(std::min(r.threads, 16));
-  if (r.bvh_builder != nullptr)
-    return 24 + r.bvh_builder->scratch_bytes_per_prim + 64 + 4 + 16 + 40;
-  return kCompleteTreeBytesPerSphere;
-}
-
 }  // namespace
 
 std::unique_ptr<Options> render_options() {
   auto o = std::make_unique<Options>(
       "bvhlab-render",
-      "Builds a tree (the homework's, an explicit BVH, or Embree's) over one of the seeded "
-      "scenes, traces one image (and, with --secondary, diffuse rays from its hits), prints "
+      "Builds a tree (the homework's, an explicit BVH, the P-k-d tree, or Embree's) over one "
+      "of the seeded scenes, traces one image (and, with --secondary, diffuse rays from its hits), "
+      "prints "
       "what it cost as one JSON object and writes the images asked for. Options take their "
       "value as --name VALUE or --name=VALUE.");
   o->value("scene", "uniform", "NAME", "scene family: " + comma_list(scene_names()));
@@ -196,9 +183,10 @@ std::unique_ptr<Options> render_options() {
                         : "trace with Intel Embree (not available: built without Embree)");
   // Named, not read: help and the version work whatever the tuned file holds.
   o->value("cutoff", "", "N",
-           "the homework builders' insertion-sort breakpoint, 1 to " + std::to_string(kMaxCutoff) +
-               " (default: the \"cutoff\" of " + tuned_path().string() +
-               " where that file exists, else " + std::to_string(kDefaultCutoff) + ")");
+           "the insertion-sort breakpoint of the homework builders and the P-k-d tree, 1 to " +
+               std::to_string(kMaxCutoff) + " (default: the \"cutoff\" of " +
+               tuned_path().string() + " where that file exists, else " +
+               std::to_string(kDefaultCutoff) + ")");
   o->value("traversal", "", "NAME",
            "traversal: " + comma_list(traversal_names()) + " for the homework's tree (default " +
                std::string(kDefaultTraversal) + "); " + comma_list(bvh_traversal_names()) +
@@ -245,13 +233,13 @@ RenderRequest render_request(const Options& opt) {
   } else if (r.bvh_builder != nullptr) {
     if (r.traversal.empty()) r.traversal = "packet16";
     require_known("traversal", r.traversal, bvh_traversal_names());
-    const Traversal* traversal = find_traversal(r.traversal);
-    if (traversal != nullptr && !traversal->supported())
-      throw UsageError("--traversal " + r.traversal + " needs an instruction set this CPU lacks");
   } else {
     if (r.traversal.empty()) r.traversal = kDefaultTraversal;
     require_known("traversal", r.traversal, traversal_names());
   }
+  // Before any work: a build of minutes must not end in an illegal instruction.
+  if (const Traversal* t = find_traversal(r.traversal); t != nullptr && !t->supported())
+    throw UsageError("--traversal " + r.traversal + " needs an instruction set this CPU lacks");
   r.slab = opt.text("slab");
   r.bvh_config.max_leaf_size = uint32_t(opt.integer("leaf-size", 1, BvhConfig::kMaxLeafSize));
   r.bvh_config.bins = uint32_t(opt.integer("bins", BvhConfig::kMinBins, BvhConfig::kMaxBins));
@@ -277,18 +265,7 @@ RenderRequest render_request(const Options& opt) {
   if (r.builder == nullptr && !r.hierarchy.empty())
     throw UsageError("--hierarchy draws the homework's tree, not " + r.builder_name + "'s");
   check_outputs(r);
-  const uint64_t secondary_rays =
-      uint64_t(r.camera.width) * uint64_t(r.camera.height) * uint64_t(r.secondary.spp);
-  const uint64_t needed =
-      estimate_render_bytes(r.spheres, bytes_per_sphere(r), r.camera.width, r.camera.height,
-                            r.counts) +
-      secondary_rays * (sizeof(Ray) + 2 * sizeof(Hit) + (r.counts ? sizeof(TraversalStats) : 0));
-  const auto available = available_memory_bytes();
-  if (available && needed > *available)
-    throw Failure(ExitCode::out_of_memory,
-                  "--spheres " + std::to_string(r.spheres) + " needs about " +
-                      std::to_string(needed >> 20) + " MiB, but only " +
-                      std::to_string(*available >> 20) + " MiB are available");
+  check_render_memory(r);
   return r;
 }
 
@@ -307,6 +284,7 @@ std::string list_json() {
          ", \"builders\": " + json_names(builder_names()) +
          ", \"traversals\": " + json_names(traversal_names()) +
          ", \"bvh_traversals\": " + json_names(bvh_traversal_names()) +
+         ", \"pkd_traversals\": " + json_names(names_of({TreeKind::pkd})) +
          ", \"embree_traversals\": " + json_names(kEmbreeTraversals) +
          ", \"traversal_registry\": " + traversal_registry_json() +
          ", \"secondary_traversals\": " + json_names(secondary_traversal_names()) +

@@ -1,7 +1,6 @@
 #include "bvhlab/pkd/build.h"
 
 #include <algorithm>
-#include <thread>
 #include <utility>
 
 #include "bvhlab/pkd/subtree_slots.h"
@@ -154,11 +153,11 @@ uint64_t build_subtree(std::span<PkdNode> nodes, uint64_t root, const PkdBuildCo
   const SubtreeSlots slots(nodes, root);
   Reported reported(progress, split_subtree(slots, slots.left_size(), pkd_depth(root), config));
   uint64_t left_work = 0, right_work = 0;
-  {
-    std::jthread left(
-        [&] { left_work = build_subtree(nodes, 2 * root + 1, config, threads / 2, progress); });
-    right_work = build_subtree(nodes, 2 * root + 2, config, threads - threads / 2, progress);
-  }
+  run_both([&] { left_work = build_subtree(nodes, 2 * root + 1, config, threads / 2, progress); },
+           [&] {
+             right_work =
+                 build_subtree(nodes, 2 * root + 2, config, threads - threads / 2, progress);
+           });
   return reported.done(left_work + right_work);
 }
 

@@ -4,7 +4,7 @@
 // left subtree; the smallest of the others then goes to the node and the rest stay in the right
 // subtree. The top levels are split in place over each subtree's scattered slots
 // (subtree_slots.h); a subtree of at most 1/16 of the tree is copied out, built contiguously
-// and written back level by level. Beyond the nodes a thread holds that one copy, a byte a
+// and written back to its heap slots. Beyond the nodes a thread holds that one copy, a byte a
 // sphere, and the spheres can be made straight into the nodes: 10^9 spheres are 16 GB.
 
 #include <algorithm>

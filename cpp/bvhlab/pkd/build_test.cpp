@@ -123,16 +123,15 @@ TEST(PkdBuild, EveryFamilyKeepsItsRadii) {
 }
 
 TEST(PkdBuild, SubtreeBoundsAreEachSubtreesLargestRadius) {
-  const Scene scene = make_scene(*find_scene_family("mixed_radii"), 70000);
-  const PkdTree tree = make_pkd_tree(scene.spheres);
-  ASSERT_EQ(tree.subtree_radius.size(), kPkdBoundNodes);  // the deeper ones inherit
-  for (const uint64_t i :
-       {uint64_t{0}, uint64_t{1}, uint64_t{2}, uint64_t{100}, kPkdBoundNodes - 1}) {
-    float largest = 0;
-    for (const uint64_t k : subtree_of(i, tree.nodes.size()))
-      largest = std::max(largest, tree.radii[k]);
-    EXPECT_EQ(tree.subtree_radius[i], largest) << "node " << i;
-  }
+  // Deeper than 2^17 nodes, so that nodes several levels below the bounded ones fold into them.
+  const Scene scene = make_scene(*find_scene_family("mixed_radii"), 300000);
+  const PkdTree tree = make_pkd_tree(scene.spheres, {PkdSplit::cycling, kDefaultCutoff, 2});
+  ASSERT_EQ(tree.subtree_radius.size(), kPkdBoundNodes);             // the deeper ones inherit
+  std::vector<float> largest(tree.radii.begin(), tree.radii.end());  // bottom up, every node
+  for (std::size_t i = largest.size(); i-- > 1;)
+    largest[(i - 1) / 2] = std::max(largest[(i - 1) / 2], largest[i]);
+  for (uint64_t i = 0; i < kPkdBoundNodes; ++i)
+    ASSERT_EQ(tree.subtree_radius[i], largest[i]) << "node " << i;
   EXPECT_TRUE(make_pkd_tree(make_uniform_scene(100).spheres).subtree_radius.empty());
 }
 
@@ -195,15 +194,13 @@ TEST(PkdBuild, ProgressIsToldInStepsToTheEnd) {
     ASSERT_EQ(tree.nodes.size(), n);
     const std::vector<int> steps{10, 20, 30, 40, 50, 60, 70, 80, 90, 100};
     for (const std::string stage : {"making the spheres", "building"}) {
-      std::vector<int> got = told[stage];
-      std::sort(got.begin(), got.end());
-      EXPECT_EQ(got, steps) << stage << ", " << threads << " threads";
+      EXPECT_EQ(told[stage], steps) << stage << ", " << threads << " threads";
     }
     EXPECT_EQ(told.size(), 2u);
   }
 }
 
-TEST(PkdBuild, SpheresMadeStraightIntoTheNodesGiveTheSameTree) {
+TEST(PkdBuild, TheFamiliesSpheresMadeOneByOneGiveTheArraysTree) {
   for (const SceneFamily& family : scene_families()) {
     const Scene scene = make_scene(family, 5000);
     const SceneParams params = family.params(5000, kDefaultSeed);

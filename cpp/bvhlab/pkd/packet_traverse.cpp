@@ -63,7 +63,7 @@ struct SphereAvx512 {
 /* A child with the lanes that go on into it and their intervals there. */
 struct Child {
   LaneMask lanes = 0;
-  Spans spans;
+  Spans spans;  // set for the lanes of `lanes` only
 };
 
 template <Query query, class Kernel, class Stats>
@@ -97,13 +97,15 @@ void trace_packet(const PkdView& tree, const RayPacket& p, PacketHits& best, Sta
           done |= best.prim[__builtin_ctz(m)] != kNoHit ? bit(__builtin_ctz(m)) : 0;
         if ((p.valid & ~done) == 0) return;
         active &= ~done;
+        if (active == 0) break;  // every lane here has its hit; others wait on the stack
       }
-      const int axis = tree.axis(node);
       const uint64_t left = 2 * node + 1, right = left + 1;
+      if (left >= n) break;  // a leaf: no plane to clip at
+      const int axis = tree.axis(node);
       const float left_reach = tree.reach_of(left, reach),
                   right_reach = tree.reach_of(right, reach);
       const PkdPlanes planes = widened_planes(nd.center[axis], left_reach, right_reach);
-      Child to_left{}, to_right{};
+      Child to_left, to_right;  // a lane's span is read only where its bit is set
       for (LaneMask m = active; m != 0; m &= m - 1) {
         const int l = __builtin_ctz(m);
         const float o = p.origin[axis][l], t0 = spans.t0[l], t1 = spans.t1[l];

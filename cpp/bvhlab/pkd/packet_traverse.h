@@ -6,7 +6,9 @@
 // nearest hit so far; the child nearer to the first such lane is taken first, the other pushed
 // with its lanes, which are checked again when it is popped. Whichever order a lane sees the
 // children in, it tests every sphere that the single-ray traversal could not rule out, so its
-// nearest hit is that traversal's bit for bit. An any-hit query drops a lane once it has a hit.
+// nearest hit is that traversal's bit for bit, as long as each node's interval holds every hit
+// of its subtree (traverse.h's slack; a grazing hit could in principle fall outside it, and the
+// two could then differ). An any-hit query drops a lane once it has a hit.
 
 #include <span>
 

@@ -96,8 +96,9 @@ Hit trace_pkd(const PkdView& tree, const Ray& ray, Stats& stats) {
         best = hit;
         if constexpr (query == Query::any) return best;
       }
-      const int axis = tree.axis(node);
       const uint64_t left = 2 * node + 1, right = left + 1;
+      if (left >= n) break;  // a leaf: no plane to clip at
+      const int axis = tree.axis(node);
       const float left_reach = tree.reach_of(left, reach),
                   right_reach = tree.reach_of(right, reach);
       const PkdPlanes planes = widened_planes(p.center[axis], left_reach, right_reach);

@@ -52,9 +52,16 @@ void expect_every_line_as_the_single_ray(const PkdTree& tree, std::span<const Ra
         }
       }
     const std::vector<Hit> any = test::trace_all(*line, view, rays, Query::any);
-    for (std::size_t i = 0; i < rays.size(); ++i)
+    for (std::size_t i = 0; i < rays.size(); ++i) {
       ASSERT_EQ(any[i].prim == kNoHit, single[i].prim == kNoHit)
           << what << " " << line->name << " any-hit, ray " << i;
+      if (any[i].prim == kNoHit) continue;
+      const PkdNode& node = tree.nodes[any[i].leaf];  // the hit is its node's sphere, at its t
+      ASSERT_EQ(node.id(), any[i].prim) << what << " " << line->name << " ray " << i;
+      ASSERT_EQ(intersect({node.center, tree.view().radius_of(any[i].leaf)}, rays[i], rays[i].tmax),
+                any[i].t)
+          << what << " " << line->name << " any-hit, ray " << i;
+    }
   }
 }
 

@@ -5,10 +5,30 @@
 #include <algorithm>
 #include <atomic>
 #include <cstddef>
+#include <exception>
 #include <thread>
 #include <vector>
 
 namespace bvhlab {
+
+/* Runs first() on a new thread and second() on this one, both to their end. An exception from
+   either (a build's std::bad_alloc) reaches the caller, as it would from a call on one thread,
+   rather than ending the process. */
+template <class First, class Second>
+void run_both(First&& first, Second&& second) {
+  std::exception_ptr error;
+  {
+    std::jthread other([&] {
+      try {
+        first();
+      } catch (...) {
+        error = std::current_exception();
+      }
+    });
+    second();
+  }
+  if (error) std::rethrow_exception(error);
+}
 
 /* Calls fn(i) for i in [0, n), in `threads` contiguous chunks run concurrently. */
 template <class Fn>

@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -39,8 +38,7 @@ TEST(Progress, EveryStepOnceFromManyThreads) {
         for (int i = 0; i < 100000; ++i) p.add(1);
       });
   }
-  std::sort(told.begin(), told.end());
-  EXPECT_EQ(told, (std::vector<int>{10, 20, 30, 40, 50, 60, 70, 80, 90, 100}));
+  EXPECT_EQ(told, (std::vector<int>{10, 20, 30, 40, 50, 60, 70, 80, 90, 100}));  // in order
 }
 
 TEST(Progress, NoStepsOrNoWorkTellsNothing) {

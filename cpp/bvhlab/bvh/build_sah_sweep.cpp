@@ -121,6 +121,7 @@ struct SweepSplitter {
 
   /* Without a branch on the side, which is as unpredictable as a coin: each reference is
      written to both places and only one cursor moves. o[left] is free to overwrite, as left <= i.
+     The scratch of [begin, end) is its own, for a subtree built on another thread.
    */
   void stable_partition(Buffer<PrimRef>& o, uint32_t begin, uint32_t end) {
     uint32_t left = begin, right = 0;
@@ -128,11 +129,11 @@ struct SweepSplitter {
       const PrimRef r = o[i];
       const uint32_t is_left = on_left[r.id()];
       o[left] = r;
-      scratch[right] = r;
+      scratch[begin + right] = r;
       left += is_left;
       right += 1 - is_left;
     }
-    std::memcpy(o.data() + left, scratch.data(), sizeof(PrimRef) * right);
+    std::memcpy(o.data() + left, scratch.data() + begin, sizeof(PrimRef) * right);
   }
 };
 

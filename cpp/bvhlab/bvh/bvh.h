@@ -52,6 +52,9 @@ struct BvhConfig {
   uint32_t max_leaf_size = 8;
   /* Centroid bins per axis of the binned SAH builder (8 to 32); the others ignore it. */
   uint32_t bins = 16;
+  /* Threads the SAH builders build with, a node's two subtrees at once; the same tree for any
+     count. LBVH and homework_bvh ignore it. */
+  int threads = 1;
 
   static constexpr uint32_t kMaxLeafSize = 16;
   static constexpr uint32_t kMinBins = 8, kMaxBins = 32;

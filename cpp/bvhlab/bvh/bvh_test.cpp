@@ -2,9 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <string>
 #include <vector>
 
+#include "bvhlab/scene/scene_family.h"
 #include "bvhlab/testing/bvh_testing.h"
 #include "bvhlab/testing/testing.h"
 
@@ -45,6 +47,28 @@ TEST(BvhBuilders, SameInputSameTree) {
     for (std::size_t i = 0; i < x.nodes.size(); ++i)
       ASSERT_TRUE(x.nodes[i].first == y.nodes[i].first && x.nodes[i].count == y.nodes[i].count)
           << b.name;
+  }
+}
+
+// A node's two subtrees built on other threads are laid out as one thread lays them out.
+TEST(BvhBuilders, TheSameTreeOnAnyThreadCount) {
+  for (const SceneFamily& family : scene_families()) {
+    const std::vector<Aabb> boxes = test::sphere_boxes(make_scene(family, 5000).spheres);
+    for (const BvhBuilderInfo& b : bvh_builders())
+      for (BvhConfig config : test::test_configs()) {
+        const Bvh one = b.build(boxes, config);
+        for (const int threads : {2, 3, 4}) {
+          config.threads = threads;
+          const Bvh many = b.build(boxes, config);
+          ASSERT_EQ(many.prim_ids, one.prim_ids) << b.name << " " << threads;
+          ASSERT_EQ(many.nodes.size(), one.nodes.size()) << b.name << " " << threads;
+          for (std::size_t i = 0; i < one.nodes.size(); ++i)
+            ASSERT_TRUE(many.nodes[i].first == one.nodes[i].first &&
+                        many.nodes[i].count == one.nodes[i].count &&
+                        std::memcmp(&many.nodes[i].box, &one.nodes[i].box, sizeof(Aabb)) == 0)
+                << b.name << " " << threads << " threads, node " << i;
+        }
+      }
   }
 }
 

@@ -248,6 +248,7 @@ RenderRequest render_request(const Options& opt) {
   r.seed = opt.integer("seed", 0, UINT64_MAX);
   r.camera = Camera{int(opt.integer("width", 1, 16384)), int(opt.integer("height", 1, 16384))};
   r.threads = int(opt.integer("threads", 1, 256));
+  r.bvh_config.threads = r.threads;
   const std::optional<TunedCutoff> tuned = checked_tuned_cutoff();
   r.config.threads = r.threads;
   r.config.cutoff = opt.given("cutoff") ? opt.integer("cutoff", 1, kMaxCutoff)

@@ -237,10 +237,10 @@ RenderRequest render_request(const Options& opt) {
     if (r.traversal.empty()) r.traversal = kDefaultTraversal;
     require_known("traversal", r.traversal, traversal_names());
   }
-  // Before any work: a build of minutes must not end in an illegal instruction.
-  if (const Traversal* t = find_traversal(r.traversal); t != nullptr && !t->supported())
-    throw UsageError("--traversal " + r.traversal + " needs an instruction set this CPU lacks");
   r.slab = opt.text("slab");
+  // Before any work: a build of minutes must not end in an illegal instruction.
+  if (const Traversal* t = find_traversal(r.traversal, r.slab); t != nullptr && !t->supported())
+    throw UsageError("--traversal " + r.traversal + " needs an instruction set this CPU lacks");
   r.bvh_config.max_leaf_size = uint32_t(opt.integer("leaf-size", 1, BvhConfig::kMaxLeafSize));
   r.bvh_config.bins = uint32_t(opt.integer("bins", BvhConfig::kMinBins, BvhConfig::kMaxBins));
   r.scene = find_scene_family(opt.text("scene"));

@@ -50,26 +50,30 @@ TEST(BvhBuilders, SameInputSameTree) {
   }
 }
 
-// A node's two subtrees built on other threads are laid out as one thread lays them out.
+// A node's two subtrees built on other threads are laid out as one thread lays them out: the SAH
+// builders (the others ignore the count), small trees whose parallel part ends in leaves and
+// trees split below the parallel grain too.
 TEST(BvhBuilders, TheSameTreeOnAnyThreadCount) {
-  for (const SceneFamily& family : scene_families()) {
-    const std::vector<Aabb> boxes = test::sphere_boxes(make_scene(family, 5000).spheres);
-    for (const BvhBuilderInfo& b : bvh_builders())
-      for (BvhConfig config : test::test_configs()) {
-        const Bvh one = b.build(boxes, config);
-        for (const int threads : {2, 3, 4}) {
-          config.threads = threads;
-          const Bvh many = b.build(boxes, config);
-          ASSERT_EQ(many.prim_ids, one.prim_ids) << b.name << " " << threads;
-          ASSERT_EQ(many.nodes.size(), one.nodes.size()) << b.name << " " << threads;
-          for (std::size_t i = 0; i < one.nodes.size(); ++i)
-            ASSERT_TRUE(many.nodes[i].first == one.nodes[i].first &&
-                        many.nodes[i].count == one.nodes[i].count &&
-                        std::memcmp(&many.nodes[i].box, &one.nodes[i].box, sizeof(Aabb)) == 0)
-                << b.name << " " << threads << " threads, node " << i;
+  for (const SceneFamily& family : scene_families())
+    for (const uint32_t n : {1u, 2u, 3u, 9u, 33u, 5000u, 20000u}) {
+      const std::vector<Aabb> boxes = test::sphere_boxes(make_scene(family, n).spheres);
+      for (const char* name : {"sah_binned", "sah_sweep"})
+        for (BvhConfig config : test::test_configs()) {
+          const BvhBuilderInfo& b = *find_bvh_builder(name);
+          const Bvh one = b.build(boxes, config);
+          for (const int threads : {2, 3, 4, 8}) {
+            config.threads = threads;
+            const Bvh many = b.build(boxes, config);
+            ASSERT_EQ(many.prim_ids, one.prim_ids) << name << " " << n << " " << threads;
+            ASSERT_EQ(many.nodes.size(), one.nodes.size()) << name << " " << n << " " << threads;
+            for (std::size_t i = 0; i < one.nodes.size(); ++i)
+              ASSERT_TRUE(many.nodes[i].first == one.nodes[i].first &&
+                          many.nodes[i].count == one.nodes[i].count &&
+                          std::memcmp(&many.nodes[i].box, &one.nodes[i].box, sizeof(Aabb)) == 0)
+                  << name << " n " << n << ", " << threads << " threads, node " << i;
+          }
         }
-      }
-  }
+    }
 }
 
 // Equal boxes leave no centroid extent to bin or sort by: every builder must fall back to

@@ -48,12 +48,17 @@ struct Task {
   Aabb box;
 };
 
+/* Below this many primitives a subtree is built on the thread that reached it: another would
+   cost more to start than the subtree to build. */
+inline constexpr uint32_t kParallelGrain = 4096;
+
 /* The subtree of `root` in depth-first order, its root first, on `threads` threads. */
 template <class Splitter>
 std::vector<BvhNode> subtree(const Task& root, const BvhConfig& config, Splitter& splitter,
                              int threads) {
   const uint32_t leaf_size = std::max(config.max_leaf_size, 1u);
-  if (threads > 1 && root.end - root.begin > leaf_size) {
+  const uint32_t size = root.end - root.begin;
+  if (threads > 1 && size > std::max(leaf_size, kParallelGrain)) {
     const Split s = splitter.split(root.begin, root.end, root.depth >= kMedianDepth);
     std::vector<BvhNode> left, right;
     run_both(
@@ -80,7 +85,9 @@ std::vector<BvhNode> subtree(const Task& root, const BvhConfig& config, Splitter
     for (std::size_t i = 1; i < right.size(); ++i) nodes.push_back(moved(right[i], right_shift));
     return nodes;
   }
-  std::vector<BvhNode> nodes{{}};
+  std::vector<BvhNode> nodes;
+  nodes.reserve(2 * std::size_t{size} - 1);  // at most; pages never touched cost nothing
+  nodes.push_back({});
   std::vector<std::pair<uint32_t, Task>> tasks{{0, root}};
   while (!tasks.empty()) {
     const auto [at, t] = tasks.back();

@@ -4,7 +4,6 @@
 // reported, so that they come once each and in order. The long builds (10^9 spheres
 // take minutes) say how far they are; short ones, with no reporter, pay one branch.
 
-#include <algorithm>
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -27,9 +26,10 @@ class Progress {
     // Whoever tells, tells every step up to the work done by now, so the steps come in order.
     const std::lock_guard lock(telling_);
     const uint64_t now = step_of(done_.load(std::memory_order_relaxed));
-    for (uint64_t k = told_.load(std::memory_order_relaxed) + 1; k <= now; ++k)
+    for (uint64_t k = told_.load(std::memory_order_relaxed) + 1; k <= now; ++k) {
       report_(int(k * 100 / uint64_t(steps_)));
-    told_.store(std::max(now, told_.load(std::memory_order_relaxed)), std::memory_order_relaxed);
+      told_.store(k, std::memory_order_relaxed);
+    }
   }
 
  private:

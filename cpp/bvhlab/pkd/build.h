@@ -8,7 +8,6 @@
 // sphere, and the spheres can be made straight into the nodes: 10^9 spheres are 16 GB.
 
 #include <algorithm>
-#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -83,22 +82,23 @@ PkdTree make_pkd_tree(uint64_t n, MakeSphere&& sphere, const PkdBuildConfig& con
   tree.split = config.split;
   tree.nodes.resize(n);
   const Sphere first = n > 0 ? sphere(uint64_t{0}) : Sphere{};
-  std::atomic<bool> same{true};
+  bool same = true;
   std::mutex merging;
   Progress made(n, progress ? 10 : 0,
                 [&](int percent) { progress("making the spheres", percent); });
   tree.bounds = Aabb::empty();
   float largest = 0.0f;
   std::span<PkdNode> nodes = tree.nodes;
-  // In blocks handed out as the threads finish one, so that progress can be told; the box and
-  // the largest radius are merged a block at a time.
+  // In blocks handed out as the threads finish one, so that progress can be told; the box, the
+  // largest radius and whether the radii are all the same are merged a block at a time.
   constexpr uint64_t kBlock = uint64_t{1} << 20;
   const uint64_t blocks = (n + kBlock - 1) / kBlock;
   parallel_for_each(blocks, config.threads, [&](std::size_t b) {
     Aabb box = Aabb::empty();
     float block_largest = 0.0f;
     bool block_same = true;
-    for (uint64_t i = b * kBlock, end = std::min(n, (b + 1) * kBlock); i < end; ++i) {
+    const uint64_t begin = b * kBlock, end = std::min(n, begin + kBlock);
+    for (uint64_t i = begin; i < end; ++i) {
       const Sphere s = sphere(i);
       nodes[i] = {s.center, uint32_t(i)};
       box = merge(box, bounds(s));
@@ -109,9 +109,9 @@ PkdTree make_pkd_tree(uint64_t n, MakeSphere&& sphere, const PkdBuildConfig& con
       const std::lock_guard lock(merging);
       tree.bounds = merge(tree.bounds, box);
       largest = std::max(largest, block_largest);
+      same = same && block_same;
     }
-    if (!block_same) same = false;
-    made.add(std::min(n, (b + 1) * kBlock) - b * kBlock);
+    made.add(end - begin);
   });
   tree.radius = largest;
   build_pkd(tree.nodes, config, progress);

@@ -20,6 +20,7 @@ add_library(bvhlab STATIC
   bvhlab/bvh/wide/traverse.cpp
   bvhlab/bvh/wide/quality.cpp
   bvhlab/bvh/packet/traverse.cpp
+  bvhlab/pkd/block_traverse.cpp
   bvhlab/pkd/build.cpp
   bvhlab/pkd/packet_traverse.cpp
   bvhlab/trace/trace.cpp

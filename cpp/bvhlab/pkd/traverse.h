@@ -70,8 +70,16 @@ inline PkdCrossing cross_planes(PkdPlanes planes, float o, float inv_dir, bool r
           enters_far - kPkdSlack * (std::fabs(enters_far) + reach)};
 }
 
-template <Query query, class Stats>
-Hit trace_pkd(const PkdView& tree, const Ray& ray, Stats& stats) {
+/* No bottom blocks: every node is visited on its own. */
+struct PkdNodeByNode {
+  static constexpr int kLevels = 0;
+};
+
+/* Bottom: how a subtree of the last Bottom::kLevels levels is met (block_kernel.h), node by node
+   by default. Flattened: a call to the sphere test would spill the ray's interval and the nearest
+   hit, which every visit reads, from the registers a call may clobber. */
+template <Query query, class Bottom = PkdNodeByNode, class Stats>
+[[gnu::flatten]] Hit trace_pkd(const PkdView& tree, const Ray& ray, Stats& stats) {
   const uint64_t n = tree.nodes.size();
   Hit best{ray.tmax, kNoHit};
   if (n == 0) return {};  // a miss, as every traversal's empty tree
@@ -79,33 +87,44 @@ Hit trace_pkd(const PkdView& tree, const Ray& ray, Stats& stats) {
   struct Pending {
     uint64_t node;
     float t0, t1, reach;
+    int cycle;
   };
   Pending stack[64];  // one entry a level at most: the tree is at most 31 levels deep
   int top = 0;
   uint64_t node = 0;
+  int cycle = 0;  // the node's depth mod 3, carried down: its axis where the axes cycle
   float t0 = ray.tmin, t1 = ray.tmax, reach = tree.reach_of(0, tree.radius);
   clip_to_bounds(tree.bounds, inv, t0, t1);
   for (;;) {
     while (node < n && t0 <= t1 && t0 <= best.t) {
       ++stats.nodes_visited;
+      if constexpr (Bottom::kLevels > 0) {
+        if (((node + 1) << Bottom::kLevels) > n) {  // no level below the block's last
+          if (Bottom::template test<query>(tree, node, ray, best, stats)) return best;
+          break;
+        }
+      }
       ++stats.sphere_tests;
       const PkdNode& p = tree.nodes[node];
+      const uint64_t left = 2 * node + 1, right = left + 1;
+      // The children's line is on its way while the sphere is tested.
+      if (left < n) __builtin_prefetch(tree.nodes.data() + left);
       const Hit hit{intersect({p.center, tree.radius_of(node)}, ray, best.t), p.id(),
                     uint32_t(node)};
       if (hit.t != std::numeric_limits<float>::infinity() && hit.improves_on(best)) {
         best = hit;
         if constexpr (query == Query::any) return best;
       }
-      const uint64_t left = 2 * node + 1, right = left + 1;
       if (left >= n) break;  // a leaf: no plane to clip at
-      const int axis = tree.axis(node);
+      const int axis = tree.split == PkdSplit::cycling ? cycle : p.stored_axis();
+      cycle = cycle == 2 ? 0 : cycle + 1;
       const float left_reach = tree.reach_of(left, reach),
                   right_reach = tree.reach_of(right, reach);
       const PkdPlanes planes = widened_planes(p.center[axis], left_reach, right_reach);
       const float o = inv.origin[axis];
       if (inv.dir[axis] == 0.0f) {  // parallel to the plane: a side holds the ray or it does not
         const bool in_left = o <= planes.upper, in_right = o >= planes.lower;
-        if (in_left && in_right && right < n) stack[top++] = {right, t0, t1, right_reach};
+        if (in_left && in_right && right < n) stack[top++] = {right, t0, t1, right_reach, cycle};
         node = in_left ? left : in_right ? right : n;
         reach = in_left ? left_reach : right_reach;
         continue;
@@ -115,14 +134,15 @@ Hit trace_pkd(const PkdView& tree, const Ray& ray, Stats& stats) {
       const PkdCrossing c = cross_planes(planes, o, inv.inv_dir[axis], rising, reach);
       const uint64_t far = rising ? right : left;
       if (far < n && !(c.far_start > t1))  // NaN, 0 * inf on a plane, keeps the far child
-        stack[top++] = {far, std::max(t0, c.far_start), t1, rising ? right_reach : left_reach};
+        stack[top++] = {far, std::max(t0, c.far_start), t1, rising ? right_reach : left_reach,
+                        cycle};
       node = rising ? left : right;
       reach = rising ? left_reach : right_reach;
       t1 = std::min(t1, c.near_end);
     }
     if (top == 0) return best;
     const Pending& next = stack[--top];
-    node = next.node, t0 = next.t0, t1 = next.t1, reach = next.reach;
+    node = next.node, t0 = next.t0, t1 = next.t1, reach = next.reach, cycle = next.cycle;
   }
 }
 

@@ -10,6 +10,7 @@
 #include "bvhlab/geom/slab.h"
 #include "bvhlab/homework/traverse_recursive.h"
 #include "bvhlab/homework/traverse_stack.h"
+#include "bvhlab/pkd/block_traverse.h"
 #include "bvhlab/pkd/packet_traverse.h"
 #include "bvhlab/pkd/traverse.h"
 #include "bvhlab/trace/sorted.h"
@@ -129,14 +130,16 @@ std::vector<Traversal> make_table() {
   t.push_back({"rtcIntersect1", TreeKind::embree, 1, "embree", false, "", kClosestAndAny, true,
                cpu_has_any, embree_trace1, nullptr, embree_image1});
 #endif
-  t.push_back({"pkd", TreeKind::pkd, 1, "planes", false, "", kClosestAndAny, true, cpu_has_any,
-               &EachRay<PkdView, Pkd>::trace, &EachRay<PkdView, Pkd>::counted});
+  t.push_back({"pkd_avx512", TreeKind::pkd, 1, "planes", false, "", kClosestAndAny, true,
+               cpu_has_avx512, trace_pkd_avx512, count_pkd_avx512});
   t.push_back({"pkd_packet16_avx512", TreeKind::pkd, 16, "planes", false, "pkd_packet16",
                kClosestAndAny, true, cpu_has_avx512, trace_pkd_packet16_avx512,
                count_pkd_packet16_avx512});
   t.push_back({"pkd_packet16_scalar", TreeKind::pkd, 16, "planes", false, "pkd_packet16",
                kClosestAndAny, true, cpu_has_any, trace_pkd_packet16_scalar,
                count_pkd_packet16_scalar});
+  t.push_back({"pkd", TreeKind::pkd, 1, "planes", false, "", kClosestAndAny, true, cpu_has_any,
+               &EachRay<PkdView, Pkd>::trace, &EachRay<PkdView, Pkd>::counted});
   return t;
 }
 

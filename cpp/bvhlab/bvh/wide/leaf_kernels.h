@@ -67,6 +67,12 @@ struct SphereLanes16 {
                  ? _mm512_setzero_ps()
                  : _mm512_maskz_loadu_ps(__mmask16((1u << (4 * in_block)) - 1), f + 16 * k);
     }
+    rows(v, x, y, z, r);
+  }
+
+  /* Four registers of four packed spheres each (x, y, z, r; register k spheres 4k to 4k + 3) as
+     x, y, z and r rows, lane i sphere i. */
+  BVHLAB_AVX512 static void rows(const __m512 (&v)[4], __m512& x, __m512& y, __m512& z, __m512& r) {
     // Two rounds of two-source permutes: (x, y) and (z, r) of spheres 0-7 and of 8-15, then
     // each row's two halves together.
     const __m512i xy = _mm512_setr_epi32(0, 4, 8, 12, 16, 20, 24, 28, 1, 5, 9, 13, 17, 21, 25, 29);
@@ -90,6 +96,12 @@ struct SphereLanes16 {
                                       __m512& t) {
     __m512 cx, cy, cz, radius;
     load(s, n, cx, cy, cz, radius);
+    return hits(cx, cy, cz, radius, __mmask16((1u << n) - 1), ray, tmax, t);
+  }
+
+  /* The same for spheres already in rows, lane i sphere i, those of `lanes`. */
+  BVHLAB_AVX512 static __mmask16 hits(__m512 cx, __m512 cy, __m512 cz, __m512 radius,
+                                      __mmask16 lanes, const Ray& ray, float tmax, __m512& t) {
     const __m512 dx = _mm512_set1_ps(ray.dir.x), dy = _mm512_set1_ps(ray.dir.y),
                  dz = _mm512_set1_ps(ray.dir.z);
     const __m512 fx = _mm512_sub_ps(_mm512_set1_ps(ray.origin.x), cx);
@@ -101,7 +113,6 @@ struct SphereLanes16 {
     const __m512 lz = _mm512_add_ps(fz, _mm512_mul_ps(b, dz));
     const __m512 r2 = _mm512_mul_ps(radius, radius);
     const __m512 disc = _mm512_sub_ps(r2, dot(lx, ly, lz, lx, ly, lz));
-    const __mmask16 lanes = __mmask16((1u << n) - 1);
     const __mmask16 touches =
         _mm512_mask_cmp_ps_mask(lanes, disc, _mm512_setzero_ps(), _CMP_NLT_UQ);
     if (touches == 0) return 0;

@@ -4,8 +4,11 @@
 // into 8-wide nodes (AVX-512, AVX2, scalar): warm build and collapse times, trace time of the
 // image, and each tree's SAH cost, EPO (Aila et al. 2013), shape and tests per ray as counters.
 // The homework's own tree is also among the explicit BVHs (homework_bvh), traced by the same
-// traversals, so that a tree and a traversal are compared apart. Every variant's image is
-// checked first.
+// traversals, so that a tree and a traversal are compared apart; and its boxless descendant, the
+// balanced P-k-d tree (Wald et al. 2015), whose nodes are the spheres. Each trace names its
+// packet width and its whole structure's bytes a sphere (nodes, ids and the spheres the
+// traversal reads), so that the P-k-d tree's single ray is set against the BVHs' on both. Every
+// variant's image is checked first.
 
 #include <memory>
 
@@ -31,14 +34,16 @@ struct Variant {
 
 using Counters = std::vector<std::pair<std::string, double>>;
 
-Counters quality_counters(const BvhQuality& q, double nodes, double bytes_per_sphere) {
+/* bytes: the tree's nodes and ids; the structure adds the spheres its traversals read. */
+Counters quality_counters(const BvhQuality& q, double nodes, double bytes, uint64_t n) {
   return {{"sah_cost", q.sah_cost},
           {"epo", q.epo},
           {"epo_stderr", q.epo_stderr},
           {"nodes", nodes},
           {"leaves", double(q.leaves)},
           {"depth", double(q.depth)},
-          {"bytes_per_sphere", bytes_per_sphere}};
+          {"bytes_per_sphere", bytes / double(n)},
+          {"structure_bytes_per_sphere", (bytes + double(n * sizeof(Sphere))) / double(n)}};
 }
 
 Counters cost_counters(const Camera& camera, const TreeView& tree, const Traversal& t) {
@@ -58,15 +63,15 @@ void set_all(benchmark::State& state, const Counters& a, const Counters& b = {})
 /* Verifies the image and registers the timed trace; the cost per ray is measured unless given
    (the wide node tests all visit the same nodes in the same order). Returns the cost. */
 Counters add_trace(uint64_t n, const std::string& builder, std::shared_ptr<const void> keep,
-                   const TreeView& tree, const Traversal& t, const Counters& quality,
-                   Counters cost = {}) {
+                   const TreeView& tree, const Traversal& t, Counters quality, Counters cost = {}) {
   const Camera camera;
   const std::string name(t.name);
   require_reference_image(builder + " " + name, n, trace_frame(tree, camera, t));
   if (cost.empty()) cost = cost_counters(camera, tree, t);
+  quality.emplace_back("rays_per_packet", double(t.rays_per_packet));
   add_benchmark(bench_name("BM_Trace", {{"builder", builder},
                                         {"traversal", name},
-                                        {"slab", "williams"},
+                                        {"slab", std::string(t.slab)},
                                         {"n", std::to_string(n)}}),
                 [keep, tree, &t, quality, cost](benchmark::State& state) {
                   time_trace(state, tree, t);
@@ -81,7 +86,7 @@ void add_homework(uint64_t n) {
   auto p = std::make_shared<Prepared>(prepare(n, "homework"));
   const BvhQuality q =
       bvh_quality(bvh_of_complete_tree(p->tree.nodes, p->leaf_spheres), scene_of(n).spheres);
-  const Counters quality = quality_counters(q, double(2 * n - 1), double(p->tree.bytes()) / n);
+  const Counters quality = quality_counters(q, double(2 * n - 1), double(p->tree.bytes()), n);
   add_benchmark(
       bench_name("BM_Build", {{"builder", "homework"}, {"leaf", "1"}, {"n", std::to_string(n)}}),
       [n, quality](benchmark::State& state) {
@@ -104,9 +109,9 @@ void add_builder(uint64_t n, const BvhBuilderInfo& builder, const BvhConfig& con
   v->wide = collapse_to_wide(v->binary.bvh);
   v->quality = bvh_quality(v->binary.bvh, scene_of(n).spheres);
   const Counters binary = quality_counters(v->quality, double(v->binary.bvh.nodes.size()),
-                                           double(v->binary.bvh.bytes()) / double(n));
-  const Counters wide = quality_counters(v->quality, double(v->wide.nodes.size()),
-                                         double(v->wide.bytes()) / double(n));
+                                           double(v->binary.bvh.bytes()), n);
+  const Counters wide =
+      quality_counters(v->quality, double(v->wide.nodes.size()), double(v->wide.bytes()), n);
   add_benchmark(
       bench_name("BM_Build", {{"builder", name}, {"leaf", leaf}, {"n", std::to_string(n)}}),
       [n, &builder, config, binary](benchmark::State& state) {
@@ -134,6 +139,28 @@ void add_builder(uint64_t n, const BvhBuilderInfo& builder, const BvhConfig& con
   for (const Traversal* t : wides) wide_cost = add_trace(n, name, v, wview, *t, wide, wide_cost);
 }
 
+/* The P-k-d tree: no boxes, so no SAH cost or EPO; its nodes are its whole structure. */
+void add_pkd(uint64_t n, const PkdBuilderInfo& builder,
+             const std::vector<const Traversal*>& traversals) {
+  const std::string name(builder.name);
+  progress("N = " + std::to_string(n) + ": " + name + " tree and images");
+  auto tree = std::make_shared<PkdTree>(prepare_pkd(n, builder));
+  const double bytes = double(tree->bytes()) / double(n);
+  const Counters shape = {{"nodes", double(n)},
+                          {"depth", double(pkd_depth(n - 1))},
+                          {"bytes_per_sphere", bytes},
+                          {"structure_bytes_per_sphere", bytes}};
+  add_benchmark(
+      bench_name("BM_Build", {{"builder", name}, {"leaf", "1"}, {"n", std::to_string(n)}}),
+      [n, &builder, shape](benchmark::State& state) {
+        time_pkd_build(state, n, builder);
+        set_all(state, shape);
+      })
+      ->UseManualTime()
+      ->Unit(benchmark::kMillisecond);
+  for (const Traversal* t : traversals) add_trace(n, name, tree, tree->view(), *t, shape);
+}
+
 void register_all(ExperimentArgs& args) {
   const auto sizes = args.integers("spheres", {10000, 1000000}, 1, Node::kMaxPrims - 1);
   std::vector<std::string> every_builder;
@@ -147,6 +174,11 @@ void register_all(ExperimentArgs& args) {
   for (const std::string_view name : packet_traversal_names(TreeKind::bvh))
     every_packet.emplace_back(name);
   const auto packet_names = args.words("packets", every_packet);
+  std::vector<std::string> every_pkd;
+  for (const PkdBuilderInfo& b : pkd_builders()) every_pkd.emplace_back(b.name);
+  const auto pkd_names = args.words("pkd_builders", every_pkd);
+  const auto pkd_traversal_names =
+      args.words("pkd_traversals", registered_traversals(TreeKind::pkd));
   args.reject_unused();
   // Those this CPU lacks are left out.
   const std::vector<const Traversal*> wides = supported_traversals(wide_names, TreeKind::wide_bvh);
@@ -154,8 +186,12 @@ void register_all(ExperimentArgs& args) {
   for (const std::string& name : packet_names)
     if (!traversal_named(name).traces_packets())
       usage_error("--packets: '" + name + "' traces a ray at a time, not packets");
+  const std::vector<const Traversal*> pkd_traversals =
+      supported_traversals(pkd_traversal_names, TreeKind::pkd);
   std::vector<const BvhBuilderInfo*> builders;
   for (const std::string& name : names) builders.push_back(&bvh_builder_named(name));
+  std::vector<const PkdBuilderInfo*> pkds;
+  for (const std::string& name : pkd_names) pkds.push_back(&pkd_builder_named(name));
   for (const uint64_t n : sizes) {
     add_homework(n);
     for (const BvhBuilderInfo* b : builders) {
@@ -165,6 +201,7 @@ void register_all(ExperimentArgs& args) {
       for (const uint64_t leaf : b->fixed_leaf_size != 0 ? own : leaves)
         add_builder(n, *b, {uint32_t(leaf), uint32_t(bins[0])}, wides, packets);
     }
+    for (const PkdBuilderInfo* b : pkds) add_pkd(n, *b, pkd_traversals);
   }
 }
 

@@ -1,15 +1,18 @@
 """Whole-process times of bvhlab-render under /usr/bin/time, as the homework measured its table
-("times as reported by the standard UNIX time command"), beside the in-process ones.
+("times as reported by the standard UNIX time command"), beside the in-process ones; and, where
+an experiment lists builders and thread counts, each structure's whole-process peak memory.
 
 The results are Google Benchmark JSON, so Google Benchmark's tools read them
 (`/usr/share/benchmark/compare.py benchmarks A.json B.json`): a context with the keys a benchmark
-binary writes, and one `BM_Process/n:N` benchmark per N with every repetition: real_time the
-wall time, cpu_time user + system, and counters for the peak memory, user and system time
-and the tool's own numeric fields (build and trace seconds, checksum, ...).
+binary writes, and one `BM_Process/n:N` benchmark per N (`BM_Process/builder:B/threads:T/n:N`
+per configuration where the experiment lists them) with every repetition: real_time the wall
+time, cpu_time user + system, and counters for the peak memory, user and system time and the
+tool's own numeric fields (build and trace seconds, checksum, ...).
 """
 from __future__ import annotations
 
 import datetime
+import itertools
 import json
 import os
 import random
@@ -28,6 +31,34 @@ SCHEMA = "1"
 # The tool's output fields that are settings of the run, not measurements: into the context.
 SETTINGS = ("scene", "seed", "width", "height", "builder", "cutoff", "cutoff_from", "traversal",
             "slab", "threads")
+HOMEWORK_CUTOFF = 8  # the homework's insertion-sort breakpoint, never this machine's tuned one
+# The experiment's lists that make configurations, the tool's option each sets, and the field of
+# the benchmark name it becomes, in this order. Without them a run is the homework's program (its
+# builder and breakpoint); with them the tool's own defaults hold for all else.
+RUN_OPTIONS = (("builders", "--builder", "builder"), ("threads", "--threads", "threads"))
+Config = tuple[tuple[str, str], ...]  # (field, value) a listed option
+
+
+def configs(args: dict) -> list[Config]:
+    """Every configuration the args list, in their order (one, empty, where they list none)."""
+    lists = [[(field, str(v)) for v in args[key]] for key, _, field in RUN_OPTIONS if key in args]
+    return [tuple(c) for c in itertools.product(*lists)]
+
+
+def benchmark_name(config: Config, n: int) -> str:
+    return FAMILY + "".join(f"/{field}:{value}" for field, value in config) + f"/n:{n}"
+
+
+def benchmark_names(args: dict) -> list[str]:
+    """The benchmarks a profile's args make, in order: configuration, then N."""
+    return [benchmark_name(c, int(n)) for c in configs(args) for n in args.get("spheres", [])]
+
+
+def _options(config: Config) -> list[str]:
+    if not config:
+        return ["--cutoff", str(HOMEWORK_CUTOFF)]
+    option = {field: flag for _, flag, field in RUN_OPTIONS}
+    return [word for field, value in config for word in (option[field], value)]
 
 
 def _git(repo: Path, *args: str) -> str:
@@ -98,9 +129,21 @@ def _tool_json(binary: Path, *args: str) -> dict:
     return _json_object(done.stdout, what)
 
 
+def _memory_total_kb() -> int:
+    for line in Path("/proc/meminfo").read_text().splitlines():
+        if line.startswith("MemTotal:"):
+            return int(line.split()[1])
+    return 0
+
+
 def context(exp: Experiment, profile: str, binary: Path, repo: Path, listed: dict,
-            tool: dict) -> dict:
-    """The keys a Google Benchmark binary writes, bvhlab's, and the tool's settings."""
+            tools: list[dict]) -> dict:
+    """The keys a Google Benchmark binary writes, bvhlab's, the machine's memory, the most
+    spheres the tool takes, and the tool's settings that every run shared (a benchmark's label
+    names those that differ)."""
+    listed_options = [f"{flag} {field.upper()}" for key, flag, field in RUN_OPTIONS
+                      if key in exp.profiles[profile].args]
+    options = " ".join(["--spheres N", *(listed_options or _options(()))])
     return {
         "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
         "host_name": socket.gethostname(),
@@ -115,19 +158,23 @@ def context(exp: Experiment, profile: str, binary: Path, repo: Path, listed: dic
         "bvhlab_schema": SCHEMA,
         "git_commit": _commit(repo),
         "cpu_model": _cpuinfo("model name") or "unknown",
-        "command": f"/usr/bin/time -f '{TIME_FORMAT}' {exp.binary} --spheres N --no-counts --out render.png",
+        "command": f"/usr/bin/time -f '{TIME_FORMAT}' {exp.binary} {options} --no-counts --out render.png",
+        "memory_total_kb": _memory_total_kb(),
+        "render_max_spheres": str(listed.get("max_spheres", "")),
         # What the run set out to measure, as a benchmark binary records its flags.
         "bvhlab_args": json.dumps({k: [str(v) for v in vs]
                                    for k, vs in exp.profiles[profile].args.items()}),
         **registries(listed),
-        **{f"render_{k}": str(tool[k]) for k in SETTINGS if k in tool},
+        **{f"render_{k}": str(v) for k, v in _shared_settings(tools).items()},
     }
 
 
-HOMEWORK_CUTOFF = 8  # the homework's insertion-sort breakpoint, never this machine's tuned one
+def _shared_settings(tools: list[dict]) -> dict:
+    return {k: tools[0][k] for k in SETTINGS
+            if k in tools[0] and all(t.get(k) == tools[0][k] for t in tools)}
 
 
-def _one_run(binary: Path, n: int, cpus: list[int] | None) -> dict:
+def _one_run(binary: Path, n: int, config: Config, cpus: list[int] | None) -> dict:
     """One render as the homework's program did it: build, trace, write the image; no counting.
     The wall time is the runner's clock around /usr/bin/time (whose own %e counts in steps of
     10 ms, 1.4% of the smallest run here). That clock also counts the runner's own start of the
@@ -138,26 +185,28 @@ def _one_run(binary: Path, n: int, cpus: list[int] | None) -> dict:
     with tempfile.NamedTemporaryFile("r", suffix=".time") as timing, \
             tempfile.TemporaryDirectory() as images:
         started = time.perf_counter()
-        done = children.run(["/usr/bin/time", "-f", TIME_FORMAT, "-o", timing.name, str(binary),
-                             "--spheres", str(n), "--cutoff", str(HOMEWORK_CUTOFF), "--no-counts",
-                             "--out", f"{images}/render.png"],
+        command = [str(binary), "--spheres", str(n), *_options(config)]
+        what = " ".join(command)
+        done = children.run(["/usr/bin/time", "-f", TIME_FORMAT, "-o", timing.name, *command,
+                             "--no-counts", "--out", f"{images}/render.png"],
                             capture_stdout=True, cpus=cpus)
         wall = time.perf_counter() - started
         if done.status != 0:
-            raise _failure(f"{binary} --spheres {n}", done)
+            raise _failure(what, done)
         timed = timing.read().split()[-4:]
     try:
         user, sys_, rss = float(timed[1]), float(timed[2]), int(timed[3])
     except (ValueError, IndexError):
-        raise ExperimentError(f"/usr/bin/time wrote no times for {binary} --spheres {n}") from None
-    tool = _json_object(done.stdout, f"{binary} --spheres {n}")
-    return {"n": n, "wall_seconds": wall, "user_seconds": user, "sys_seconds": sys_,
-            "max_rss_kb": rss, "tool": tool}
+        raise ExperimentError(f"/usr/bin/time wrote no times for {what}") from None
+    tool = _json_object(done.stdout, what)
+    return {"n": n, "config": config, "wall_seconds": wall, "user_seconds": user,
+            "sys_seconds": sys_, "max_rss_kb": rss, "tool": tool}
 
 
-def benchmark(run: dict, index: int, repetitions: int) -> dict:
-    """One repetition as Google Benchmark writes it; counters after the standard keys."""
-    name = f"{FAMILY}/n:{run['n']}"
+def benchmark(run: dict, index: int, repetitions: int, shared: dict) -> dict:
+    """One repetition as Google Benchmark writes it; counters after the standard keys, and a
+    label naming the tool's settings that not every run shared."""
+    name = benchmark_name(run["config"], run["n"])
     counters = {"max_rss_kb": run["max_rss_kb"], "user_seconds": run["user_seconds"],
                 "sys_seconds": run["sys_seconds"]}
     counters.update({k: v for k, v in run["tool"].items()
@@ -167,13 +216,21 @@ def benchmark(run: dict, index: int, repetitions: int) -> dict:
             "run_name": name, "run_type": "iteration", "repetitions": repetitions,
             "repetition_index": run["repetition"], "threads": 1, "iterations": 1,
             "real_time": run["wall_seconds"], "cpu_time": run["user_seconds"] + run["sys_seconds"],
-            "time_unit": "s", **counters}
+            "time_unit": "s", **counters, **_label(run["tool"], shared)}
 
 
-def results(ctx: dict, runs: list[dict], sizes: list[int], repetitions: int) -> dict:
-    ordered = sorted(runs, key=lambda r: (sizes.index(r["n"]), r["repetition"]))
+def _label(tool: dict, shared: dict) -> dict:
+    own = [f"{k} {tool[k]}" for k in SETTINGS if k in tool and k not in shared]
+    return {"label": ", ".join(own)} if own else {}
+
+
+def results(ctx: dict, runs: list[dict], names: list[str], repetitions: int) -> dict:
+    def index(r: dict) -> int:
+        return names.index(benchmark_name(r["config"], r["n"]))
+    ordered = sorted(runs, key=lambda r: (index(r), r["repetition"]))
+    shared = _shared_settings([r["tool"] for r in runs])
     return {"context": ctx,
-            "benchmarks": [benchmark(r, sizes.index(r["n"]), repetitions) for r in ordered]}
+            "benchmarks": [benchmark(r, index(r), repetitions, shared) for r in ordered]}
 
 
 def measure(exp: Experiment, profile: str, binary: Path,
@@ -186,14 +243,18 @@ def measure(exp: Experiment, profile: str, binary: Path,
     if not sizes:
         raise ExperimentError(f"experiments/{exp.name}.json: profiles.{profile}: missing field 'args.spheres'")
     listed = _tool_json(binary, "--list")
-    order = [(rep, n) for rep in range(p.repetitions) for n in sizes]
+    grid = [(c, n) for c in configs(p.args) for n in sizes]
+    order = [(rep, c, n) for rep in range(p.repetitions) for c, n in grid]
     random.Random(12345).shuffle(order)
     runs = []
-    report(f"timing {len(sizes)} benchmarks x {p.repetitions} repetitions")
-    for k, (rep, n) in enumerate(order, 1):
-        run = _one_run(binary, n, cpus) | {"repetition": rep}
+    report(f"timing {len(grid)} benchmarks x {p.repetitions} repetitions")
+    for k, (rep, c, n) in enumerate(order, 1):
+        run = _one_run(binary, n, c, cpus) | {"repetition": rep}
         runs.append(run)
-        finished = sum(1 for m in sizes if sum(r["n"] == m for r in runs) == p.repetitions)
-        report(f"[{k}/{len(order)} repetitions, {finished}/{len(sizes)} benchmarks done]")
-    ctx = context(exp, profile, binary, Path(__file__).resolve().parent.parent, listed, runs[0]["tool"])
-    return json.dumps(results(ctx, runs, sizes, p.repetitions), indent=1) + "\n"
+        finished = sum(1 for g in grid
+                       if sum((r["config"], r["n"]) == g for r in runs) == p.repetitions)
+        report(f"[{k}/{len(order)} repetitions, {finished}/{len(grid)} benchmarks done]")
+    ctx = context(exp, profile, binary, Path(__file__).resolve().parent.parent, listed,
+                  [r["tool"] for r in runs])
+    names = [benchmark_name(c, n) for c, n in grid]
+    return json.dumps(results(ctx, runs, names, p.repetitions), indent=1) + "\n"

@@ -2,6 +2,7 @@
 fails or prints no JSON is one error naming it."""
 from __future__ import annotations
 
+import json
 import os
 import sys
 import textwrap
@@ -78,3 +79,40 @@ def test_a_tool_that_fails_or_prints_no_json_is_one_error(tmp_path: Path, change
     assert words in str(error.value) and str(binary) in str(error.value)
     assert "\n" not in str(error.value)
     assert error.value.exit_status == changes.get("status", 2)
+
+
+def test_listed_builders_and_threads_make_one_benchmark_each_with_the_tools_options(
+        tmp_path: Path) -> None:
+    scale = load_experiment(HERE / "scale.json")
+    args = {"spheres": [1, 10], "builders": ["homework", "pkd"], "threads": [2]}
+    exp = replace(scale, profiles=scale.profiles | {
+        "quick": replace(scale.profiles["quick"], args=args)})
+    binary = tool(tmp_path, render='json.dumps({"builder": sys.argv[sys.argv.index("--builder")'
+                                   ' + 1], "cutoff": 8, "build_seconds": 0.001})')
+    seen = tmp_path / "argv"
+    binary.write_text(binary.read_text().replace(
+        "else:\n", f"else:\n    open({str(seen)!r}, 'a').write(' '.join(sys.argv[1:]) + '\\n')\n", 1))
+    text = process_times.measure(exp, "quick", binary, lambda line: None)
+    check_document(text, exp, "quick", "scale")
+    names = [b["name"] for b in json.loads(text)["benchmarks"]]
+    assert list(dict.fromkeys(names)) == process_times.benchmark_names(args) == [
+        "BM_Process/builder:homework/threads:2/n:1", "BM_Process/builder:homework/threads:2/n:10",
+        "BM_Process/builder:pkd/threads:2/n:1", "BM_Process/builder:pkd/threads:2/n:10"]
+    # The tool's defaults hold: no homework breakpoint is forced on a listed builder.
+    runs = seen.read_text().splitlines()
+    assert all("--threads 2" in r and "--cutoff" not in r for r in runs)
+    assert {r.split("--builder ")[1].split()[0] for r in runs} == {"homework", "pkd"}
+    # What every run shared goes into the context, what differed into each label.
+    data = json.loads(text)
+    assert data["context"]["render_cutoff"] == "8" and "render_builder" not in data["context"]
+    assert {b["label"] for b in data["benchmarks"]} == {"builder homework", "builder pkd"}
+    assert int(data["context"]["memory_total_kb"]) > 0
+
+
+def test_without_listed_options_a_run_is_the_homeworks_program(tmp_path: Path) -> None:
+    seen = tmp_path / "argv"
+    binary = tool(tmp_path)
+    binary.write_text(binary.read_text().replace(
+        "else:\n", f"else:\n    open({str(seen)!r}, 'a').write(' '.join(sys.argv[1:]) + '\\n')\n", 1))
+    process_times.measure(small(), "quick", binary, lambda line: None)
+    assert all("--cutoff 8" in r and "--builder" not in r for r in seen.read_text().splitlines())

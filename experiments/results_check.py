@@ -14,13 +14,14 @@ import re
 from collections import Counter, defaultdict
 from pathlib import Path
 
+import process_times
 from spec import Experiment, ExperimentError, recorded_args
 
 TIME_UNITS = ("ns", "us", "ms", "s")
 TIMES = ("real_time", "cpu_time")
 AGGREGATES = ("mean", "median", "stddev", "cv")  # what --benchmark_repetitions adds to each
 SPREADS = ("stddev", "cv")  # aggregates that are 0 when the repetitions agree
-PROCESS_NAME = re.compile(r"^BM_Process/n:(\d+)(/real_time|/manual_time)?$")
+PROCESS_NAME = re.compile(r"^(BM_Process(?:/[a-z_]+:[^/]+)*/n:\d+)(?:/real_time|/manual_time)?$")
 
 
 def _number(value: object) -> bool:
@@ -150,23 +151,30 @@ def check_document(text: bytes | str, exp: Experiment, profile: str, where: str)
         raise ExperimentError(f"{where}: no benchmark ran (is the filter '{exp.filter}' right?)")
     per_name = _repetitions(runs, exp.profiles[profile].repetitions, where)
     _aggregates(entries, per_name, AGGREGATES if exp.kind == "benchmark" else (), where)
-    _process_sizes(set(per_name), exp, profile, where)
+    _process_names(set(per_name), exp, profile, where)
 
 
-def _process_sizes(names: set[str], exp: Experiment, profile: str, where: str) -> None:
-    """Whole-process times: one BM_Process/n:N benchmark for each N the profile lists."""
+def _process_names(names: set[str], exp: Experiment, profile: str, where: str) -> None:
+    """Whole-process times: one BM_Process benchmark for each configuration and N the profile
+    lists, as process_times.benchmark_names names them."""
     if exp.kind != "process":
         return
-    sizes = {int(n) for n in exp.profiles[profile].args["spheres"]}
-    named = {name: PROCESS_NAME.match(name) for name in names}
-    odd = sorted(name for name, match in named.items() if not match)
+    want = process_times.benchmark_names(exp.profiles[profile].args)
+    matched = {name: PROCESS_NAME.match(name) for name in names}
+    odd = sorted(name for name, match in matched.items() if not match)
     if odd:
-        raise ExperimentError(f"{where}: {odd[0]} is not named BM_Process/n:N")
-    measured = {int(match.group(1)) for match in named.values() if match}
-    if sizes - measured:
-        raise ExperimentError(f"{where}: no runs of n:{min(sizes - measured)}")
-    if measured - sizes:
-        raise ExperimentError(f"{where}: runs of n:{min(measured - sizes)}, which the profile does not list")
+        raise ExperimentError(f"{where}: {odd[0]} is not named BM_Process/[field:value/]n:N")
+    measured = {match.group(1) for match in matched.values() if match}
+    missing = [name for name in want if name not in measured]
+    if missing:
+        raise ExperimentError(f"{where}: no runs of {_short(missing[0])}")
+    extra = sorted(measured - set(want))
+    if extra:
+        raise ExperimentError(f"{where}: runs of {_short(extra[0])}, which the profile does not list")
+
+
+def _short(name: str) -> str:
+    return name.removeprefix(process_times.FAMILY + "/")
 
 
 def check_results(path: Path, exp: Experiment, profile: str) -> None:
@@ -218,4 +226,4 @@ def check_merged(text: bytes | str, exp: Experiment, profile: str, where: str) -
         elif set(counted) != names:
             odd = sorted(set(counted) ^ names)[0]
             raise ExperimentError(f"{where}: process {index} and process {kept[0]} differ in {odd}")
-    _process_sizes(names or set(), exp, profile, where)
+    _process_names(names or set(), exp, profile, where)

@@ -80,7 +80,8 @@ def without(doc: dict, pick) -> dict:
                                   "bvhlab_args": '{"spheres": ["1"]}'}},
      "measured with --spheres 1, but the experiment file asks for"),
     (merged([*GOOD, "BM_Process/n:7"]), "runs of n:7, which the profile does not list"),
-    (merged([*GOOD[1:], f"BM_Process/spheres:{SIZES[0]}"]), "is not named BM_Process/n:N"),
+    (merged([*GOOD[1:], f"BM_Process/spheres:{SIZES[0]}"]), "is not named BM_Process/[field:value/]n:N"),
+    (merged([*GOOD, "BM_Process/builder:pkd/n:1"]), "runs of builder:pkd/n:1, which the profile does not list"),
     ({**merged(GOOD), "benchmarks": merged(GOOD)["benchmarks"][1:]},
      f"process 0: BM_Process/n:{SIZES[0]} has {REPS - 1} repetitions, not {REPS}"),
     # What only a merged file can get wrong:

@@ -10,7 +10,9 @@
 // those of every row_stride-th row (the very rays the whole render has there); the analysis
 // scales their time by the whole render's ray count. Every trace is checked first: the image
 // pixel by pixel, the diffuse rays' nearest hits bit for bit against the homework tree's
-// recursive traversal.
+// recursive traversal. Beside them the homework tree's boxless descendant, the balanced P-k-d tree
+// (Wald et al. 2015; its fastest traversal), whose split planes are widened by a per-subtree
+// radius bound where the radii differ.
 
 #include <memory>
 
@@ -23,13 +25,14 @@
 namespace bvhlab::bench {
 namespace {
 
-std::string fields_name(std::string_view base, const std::string& builder,
-                        const std::string& traversal, const std::string& family, uint64_t n) {
-  if (traversal.empty())
+/* A build's name without a traversal (nullptr), a trace's with it and its box test. */
+std::string fields_name(std::string_view base, const std::string& builder, const Traversal* t,
+                        const std::string& family, uint64_t n) {
+  if (t == nullptr)
     return bench_name(base, {{"builder", builder}, {"scene", family}, {"n", std::to_string(n)}});
   return bench_name(base, {{"builder", builder},
-                           {"traversal", traversal},
-                           {"slab", "williams"},
+                           {"traversal", std::string(t->name)},
+                           {"slab", std::string(t->slab)},
                            {"scene", family},
                            {"n", std::to_string(n)}});
 }
@@ -43,7 +46,7 @@ void add_secondary(const std::string& builder, const std::string& family, uint64
   const std::string name =
       bench_name("BM_Secondary", {{"builder", builder},
                                   {"traversal", std::string(traversal.name)},
-                                  {"slab", "williams"},
+                                  {"slab", std::string(traversal.slab)},
                                   {"scene", family},
                                   {"spp", std::to_string(w->spp)},
                                   {"row_stride", std::to_string(w->row_stride)},
@@ -63,16 +66,16 @@ void add_homework(uint64_t n, const std::string& family, const std::shared_ptr<P
   const std::string name(traversal.name);
   require_reference_image("homework/" + name, n, trace_frame(p->view(), Camera{}, traversal),
                           family);
-  add_benchmark(fields_name("BM_Build", "homework", "", family, n),
+  add_benchmark(fields_name("BM_Build", "homework", nullptr, family, n),
                 [n, family](benchmark::State& state) {
                   time_build(state, n, builder_named("homework"), {}, BuildMode::cold, family);
                 })
       ->UseManualTime()
       ->Unit(benchmark::kMillisecond);
-  add_benchmark(fields_name("BM_Trace", "homework", name, family, n), [p, &traversal](
-                                                                          benchmark::State& state) {
-    time_trace(state, p->view(), traversal);
-  })->Unit(benchmark::kMillisecond);
+  add_benchmark(
+      fields_name("BM_Trace", "homework", &traversal, family, n),
+      [p, &traversal](benchmark::State& state) { time_trace(state, p->view(), traversal); })
+      ->Unit(benchmark::kMillisecond);
   add_secondary("homework", family, n, w, p->view(), p, traversal);
 }
 
@@ -84,7 +87,7 @@ void add_bvh(uint64_t n, const std::string& family, const BvhBuilderInfo& builde
   require_reference_image(name + "/" + std::string(packets.name), n,
                           trace_frame(p->view(), Camera{}, packets), family);
   add_benchmark(
-      fields_name("BM_Build", name, "", family, n),
+      fields_name("BM_Build", name, nullptr, family, n),
       [n, family, &builder](benchmark::State& state) {
         for (auto _ : state) {
           PreparedBvh built;
@@ -94,10 +97,30 @@ void add_bvh(uint64_t n, const std::string& family, const BvhBuilderInfo& builde
       })
       ->UseManualTime()
       ->Unit(benchmark::kMillisecond);
-  add_benchmark(fields_name("BM_Trace", name, std::string(packets.name), family, n),
-                [p, &packets](benchmark::State& state) { time_trace(state, p->view(), packets); })
-      ->Unit(benchmark::kMillisecond);
+  add_benchmark(fields_name("BM_Trace", name, &packets, family, n), [p, &packets](
+                                                                        benchmark::State& state) {
+    time_trace(state, p->view(), packets);
+  })->Unit(benchmark::kMillisecond);
   add_secondary(name, family, n, w, p->view(), p, packets);
+}
+
+void add_pkd(uint64_t n, const std::string& family, const PkdBuilderInfo& builder,
+             const std::shared_ptr<const DiffuseWorkload>& w) {
+  const std::string name(builder.name);
+  const Traversal& traversal = fastest_traversal(TreeKind::pkd);
+  auto p = std::make_shared<PkdTree>(prepare_pkd(n, builder, family));
+  require_reference_image(name + "/" + std::string(traversal.name), n,
+                          trace_frame(p->view(), Camera{}, traversal), family);
+  add_benchmark(
+      fields_name("BM_Build", name, nullptr, family, n),
+      [n, family, &builder](benchmark::State& state) { time_pkd_build(state, n, builder, family); })
+      ->UseManualTime()
+      ->Unit(benchmark::kMillisecond);
+  add_benchmark(fields_name("BM_Trace", name, &traversal, family, n), [p, &traversal](
+                                                                          benchmark::State& state) {
+    time_trace(state, p->view(), traversal);
+  })->Unit(benchmark::kMillisecond);
+  add_secondary(name, family, n, w, p->view(), p, traversal);
 }
 
 void register_all(ExperimentArgs& args) {
@@ -107,6 +130,9 @@ void register_all(ExperimentArgs& args) {
   for (const BvhBuilderInfo& b : bvh_builders()) every_builder.emplace_back(b.name);
   const auto families = args.words("scenes", every_family);
   const auto names = args.words("builders", every_builder);
+  std::vector<std::string> every_pkd;
+  for (const PkdBuilderInfo& b : pkd_builders()) every_pkd.emplace_back(b.name);
+  const auto pkd_names = args.words("pkd_builders", every_pkd);
   // The homework's "more than one sample per pixel": by default as many as a realistic image takes.
   const uint64_t spp = args.integer("spp", 64, 1, 1024);
   const uint64_t row_stride = args.integer("row_stride", 16, 1, Camera{}.height);
@@ -116,6 +142,8 @@ void register_all(ExperimentArgs& args) {
     builders.push_back(find_bvh_builder(name));
     if (builders.back() == nullptr) usage_error("unknown BVH builder '" + name + "'");
   }
+  std::vector<const PkdBuilderInfo*> pkds;
+  for (const std::string& name : pkd_names) pkds.push_back(&pkd_builder_named(name));
   for (const std::string& family : families) scene_of(1, family);  // known names only
   for (const uint64_t n : sizes) {
     for (const std::string& family : families) {
@@ -126,6 +154,7 @@ void register_all(ExperimentArgs& args) {
           diffuse_workload(*homework, n, family, spp, row_stride));
       add_homework(n, family, homework, w);
       for (const BvhBuilderInfo* b : builders) add_bvh(n, family, *b, w);
+      for (const PkdBuilderInfo* b : pkds) add_pkd(n, family, *b, w);
     }
   }
 }

@@ -5,11 +5,12 @@
 // traversal, one ray at a time), the binned-SAH BVH (16 consecutive rays a packet, and packets of
 // the batch sorted for coherence), its 8-wide collapse (single rays, SIMD node and leaf tests) and
 // Intel Embree 3 (rtcIntersect1 / rtcOccluded1 and the 16-ray rtcIntersect16 / rtcOccluded16,
-// hinted incoherent), on each thread count. Every answer is checked first against the homework
-// tree's recursive traversal (itself checked against double-precision brute force by the tests):
-// bvhlab's nearest hits bit for bit (sphere and t) and its occlusion flags all alike; Embree's on
-// at least 99.9% of the rays (t within 1e-4, relative above t = 1), the rest grazing as for
-// primary rays.
+// hinted incoherent), and the balanced P-k-d tree (Wald et al. 2015: the spheres as nodes, no
+// boxes; its single ray, the bottom levels a SIMD block at a time), on each thread count. Every
+// answer is checked first against the homework tree's recursive traversal (itself checked against
+// double-precision brute force by the tests): bvhlab's nearest hits bit for bit (sphere and t) and
+// its occlusion flags all alike; Embree's on at least 99.9% of the rays (t within 1e-4, relative
+// above t = 1), the rest grazing as for primary rays.
 
 #include <cmath>
 #include <cstdio>
@@ -48,7 +49,7 @@ struct Workload {
 
 /* One structure, kept alive for its benchmarks. */
 struct Structure {
-  std::string builder, leaf; /* leaf: most spheres a leaf holds; empty for Embree's */
+  std::string builder, leaf; /* leaf: most spheres a leaf holds; empty for Embree and P-k-d */
   TreeView tree;
   std::shared_ptr<const void> keep;
 };
@@ -98,7 +99,7 @@ void add_line(uint64_t n, uint64_t spp, const std::shared_ptr<const Workload>& w
     for (const uint64_t threads : thread_counts) {
       if (t.tree == TreeKind::homework && threads > 1)
         continue;  // the homework's one ray at a time
-      // Embree's leaves are its own: no leaf field.
+      // Embree's leaves are its own and the P-k-d tree has none: no leaf field.
       const std::string structure =
           s.leaf.empty() ? bench_name("BM_Secondary", {{"builder", s.builder}})
                          : bench_name("BM_Secondary", {{"builder", s.builder}, {"leaf", s.leaf}});
@@ -132,9 +133,14 @@ void register_all(ExperimentArgs& args) {
   // Single rays down the binary tree ("binary") trace at about half the packets' speed here.
   const auto bvh_lines = args.words("bvh_traversals", {"packet16", "sorted_packet16"});
   const auto wide_lines = args.words("wide_traversals", {"wide8"});
+  // Its packets clip one interval a lane at each plane: on incoherent rays the lanes part at once.
+  const auto pkd_lines = args.words("pkd_traversals", {"pkd_avx512", "pkd"});
+  // The P-k-d tree is timed only up to this N too, a ray at a time as the homework tree.
+  const uint64_t pkd_max_spheres = args.integer("pkd_max_spheres", UINT64_MAX);
   args.reject_unused();
   const std::vector<const Traversal*> bvh = supported_traversals(bvh_lines, TreeKind::bvh);
   const std::vector<const Traversal*> wide = supported_traversals(wide_lines, TreeKind::wide_bvh);
+  const std::vector<const Traversal*> pkd = supported_traversals(pkd_lines, TreeKind::pkd);
   const Traversal& reference = traversal_named("recursive");
   const std::vector<const Traversal*> embree_lines =
       supported_traversals(registered_traversals(TreeKind::embree), TreeKind::embree);
@@ -158,6 +164,10 @@ void register_all(ExperimentArgs& args) {
            std::make_shared<std::pair<std::shared_ptr<PreparedBvh>, std::shared_ptr<WideBvh>>>(b,
                                                                                                w)});
     }
+    if (n <= pkd_max_spheres) {
+      auto p = std::make_shared<PkdTree>(prepare_pkd(n, pkd_builder_named("pkd")));
+      structures.push_back({"pkd", "", p->view(), p});
+    }
     auto e =
         std::make_shared<embree::EmbreeSpheres>(device, scene.spheres, embree::Quality::medium);
     structures.push_back({"embree_medium", "", TreeView(e.get()), e});
@@ -176,6 +186,7 @@ void register_all(ExperimentArgs& args) {
             s.tree.kind() == TreeKind::homework   ? std::vector<const Traversal*>{&reference}
             : s.tree.kind() == TreeKind::bvh      ? bvh
             : s.tree.kind() == TreeKind::wide_bvh ? wide
+            : s.tree.kind() == TreeKind::pkd      ? pkd
                                                   : embree_lines;
         for (const Traversal* t : lines) add_line(n, spp, w, s, *t, thread_counts);
       }

@@ -2,7 +2,9 @@
 // packets (bvhlab's fastest), on 1 and 2 threads, side by side; and the same traversals on the
 // image's diffuse secondary rays (trace/diffuse.h), where a renderer spends its time. Each thread
 // count must build the byte-identical tree, trace the identical image and give the reference's
-// nearest hit to every diffuse ray before it is timed.
+// nearest hit to every diffuse ray before it is timed. Beside them the builds of the
+// best-quality BVH (sweep SAH: a node's two subtrees at once) and of the P-k-d tree, each the
+// same tree for any thread count, checked node for node.
 
 #include <cstring>
 
@@ -13,12 +15,56 @@
 namespace bvhlab::bench {
 namespace {
 
+/* An explicit BVH's build (time_bvh_build) on `threads` threads, once it gives `one`, the
+   one-thread tree. */
+void add_bvh_build(uint64_t n, const BvhBuilderInfo& builder, const Bvh& one, int threads) {
+  const std::string name(builder.name);
+  const BvhConfig config{BvhConfig{}.max_leaf_size, BvhConfig{}.bins, threads};
+  const Bvh many = prepare_bvh(n, builder, config).bvh;
+  if (one.nodes.size() != many.nodes.size() || one.prim_ids != many.prim_ids ||
+      std::memcmp(one.nodes.data(), many.nodes.data(), one.nodes.size() * sizeof(BvhNode)) != 0)
+    usage_error(name + " on " + std::to_string(threads) +
+                " threads builds another tree at N=" + std::to_string(n));
+  add_benchmark(
+      bench_name("BM_Build", {{"builder", name},
+                              {"leaf", std::to_string(config.max_leaf_size)},
+                              {"threads", std::to_string(threads)},
+                              {"n", std::to_string(n)}}),
+      [n, &builder, config](benchmark::State& state) { time_bvh_build(state, n, builder, config); })
+      ->UseManualTime()
+      ->Unit(benchmark::kMillisecond);
+}
+
+/* The P-k-d tree's build (time_pkd_build) on `threads` threads, once it gives `one`, the
+   one-thread tree (its nodes: the uniform scene has no radii of its own). */
+void add_pkd_build(uint64_t n, const PkdBuilderInfo& builder, const PkdTree& one, int threads) {
+  const std::string name(builder.name);
+  const PkdTree many = prepare_pkd(n, builder, "uniform", threads);
+  if (std::memcmp(one.nodes.data(), many.nodes.data(), n * sizeof(PkdNode)) != 0)
+    usage_error(name + " on " + std::to_string(threads) +
+                " threads builds another tree at N=" + std::to_string(n));
+  add_benchmark(bench_name("BM_Build", {{"builder", name},
+                                        {"threads", std::to_string(threads)},
+                                        {"n", std::to_string(n)}}),
+                [n, &builder, threads](benchmark::State& state) {
+                  time_pkd_build(state, n, builder, "uniform", threads);
+                })
+      ->UseManualTime()
+      ->Unit(benchmark::kMillisecond);
+}
+
 void register_all(ExperimentArgs& args) {
   const auto sizes = args.integers("spheres", {1000000, 10000000}, 1, Node::kMaxPrims - 1);
   const auto counts = args.integers("threads", {1, 2}, 1, 256);
   const auto names = args.words("traversals", registered_traversals(TreeKind::homework));
   const uint64_t spp = args.integer("spp", 4, 1, 1024);
+  const auto bvh_names = args.words("bvh_builders", {"sah_sweep"});
+  const auto pkd_names = args.words("pkd_builders", {"pkd"});
   args.reject_unused();
+  std::vector<const BvhBuilderInfo*> bvh_builders;
+  for (const std::string& name : bvh_names) bvh_builders.push_back(&bvh_builder_named(name));
+  std::vector<const PkdBuilderInfo*> pkd_builders;
+  for (const std::string& name : pkd_names) pkd_builders.push_back(&pkd_builder_named(name));
   supported_traversals(names, TreeKind::homework);  // known names of the homework tree only
   const BuilderInfo& builder = builder_named("homework");
   const Traversal& packets = fastest_traversal(TreeKind::bvh);
@@ -47,6 +93,10 @@ void register_all(ExperimentArgs& args) {
           ->UseRealTime()
           ->Unit(benchmark::kMillisecond);
     };
+    std::vector<Bvh> bvh_one;  // each builder's one-thread tree, which every count must give
+    for (const BvhBuilderInfo* b : bvh_builders) bvh_one.push_back(prepare_bvh(n, *b).bvh);
+    std::vector<PkdTree> pkd_one;
+    for (const PkdBuilderInfo* b : pkd_builders) pkd_one.push_back(prepare_pkd(n, *b));
     for (const uint64_t t : counts) {
       const int threads = int(t);
       const Prepared p = prepare(n, "homework", {kDefaultCutoff, threads});
@@ -94,6 +144,10 @@ void register_all(ExperimentArgs& args) {
           ->UseRealTime()
           ->Unit(benchmark::kMillisecond);
       add_secondary("sah_binned", sah->view(), sah, packets, t);
+      for (std::size_t k = 0; k < bvh_builders.size(); ++k)
+        add_bvh_build(n, *bvh_builders[k], bvh_one[k], threads);
+      for (std::size_t k = 0; k < pkd_builders.size(); ++k)
+        add_pkd_build(n, *pkd_builders[k], pkd_one[k], threads);
     }
   }
 }

@@ -54,6 +54,11 @@ PreparedBvh prepare_bvh(uint64_t n, const BvhBuilderInfo& builder, const BvhConf
   return p;
 }
 
+PkdTree prepare_pkd(uint64_t n, const PkdBuilderInfo& builder, std::string_view family,
+                    int threads) {
+  return make_pkd_tree(scene_of(n, family).spheres, {builder.split, kDefaultCutoff, threads});
+}
+
 const Frame& reference_image(uint64_t n, std::string_view family) {
   static std::map<std::pair<uint64_t, std::string>, Frame> images;
   const std::pair<uint64_t, std::string> key{n, std::string(family)};
@@ -130,6 +135,11 @@ std::vector<const Traversal*> supported_traversals(const std::vector<std::string
 const BvhBuilderInfo& bvh_builder_named(std::string_view name) {
   if (const BvhBuilderInfo* b = find_bvh_builder(name)) return *b;
   usage_error("unknown builder '" + std::string(name) + "'");
+}
+
+const PkdBuilderInfo& pkd_builder_named(std::string_view name) {
+  if (const PkdBuilderInfo* b = find_pkd_builder(name)) return *b;
+  usage_error("unknown P-k-d builder '" + std::string(name) + "'");
 }
 
 }  // namespace bvhlab::bench

@@ -10,6 +10,7 @@
 #include "bvhlab/bvh/bvh.h"
 #include "bvhlab/bvh/traverse.h"
 #include "bvhlab/homework/build.h"
+#include "bvhlab/pkd/build.h"
 #include "bvhlab/scene/scene.h"
 #include "bvhlab/trace/trace.h"
 #include "bvhlab/trace/traversals.h"
@@ -49,6 +50,10 @@ struct PreparedBvh {
 PreparedBvh prepare_bvh(uint64_t n, const BvhBuilderInfo& builder, const BvhConfig& config = {},
                         std::string_view family = "uniform");
 
+/* The P-k-d tree over scene_of(n, family), built on `threads` threads; not cached. */
+PkdTree prepare_pkd(uint64_t n, const PkdBuilderInfo& builder, std::string_view family = "uniform",
+                    int threads = 1);
+
 /* The reference image at n, every pixel's sphere and t: the homework tree, recursive traversal
    and Williams test, itself checked against double-precision brute force on a sample of pixels.
    Made once per (n, family) and kept (12 bytes a pixel). Exits with status 3 if the sample
@@ -66,6 +71,7 @@ void require_reference_image(std::string_view variant, uint64_t n, const Frame& 
 const BuilderInfo& builder_named(std::string_view name);
 const Traversal& traversal_named(std::string_view name, std::string_view slab = kDefaultSlab);
 const BvhBuilderInfo& bvh_builder_named(std::string_view name);
+const PkdBuilderInfo& pkd_builder_named(std::string_view name);
 
 /* The traversals of one tree kind, each once, in registry order: what an experiment takes when
    its file lists none. */

@@ -32,8 +32,8 @@ std::vector<std::size_t> done_after_each(RepetitionCounter& counter, const Calls
 // first repetition probes 1, 10, 100 iterations, b's 1 and 19; later repetitions are one call.
 TEST(RepetitionCounter, CountsProbingCallsAsOneRepetition) {
   RepetitionCounter counter = counter_of({"a", "b"}, 3);
-  const Calls calls = {{"a", 1}, {"a", 10}, {"a", 100}, {"b", 1}, {"b", 19},
-                       {"a", 100}, {"b", 19}, {"b", 19}};
+  const Calls calls = {{"a", 1},  {"a", 10},  {"a", 100}, {"b", 1},
+                       {"b", 19}, {"a", 100}, {"b", 19},  {"b", 19}};
   EXPECT_EQ(done_after_each(counter, calls), (std::vector<std::size_t>{0, 0, 0, 1, 1, 2, 3, 4}));
   EXPECT_EQ(counter.benchmarks_done(), 0u);  // two of three each; b's third call has not ended
   EXPECT_TRUE(counter.reported("b", 3));

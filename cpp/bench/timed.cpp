@@ -127,6 +127,20 @@ void time_bvh_build(benchmark::State& state, uint64_t n, const BvhBuilderInfo& b
   state.counters["n"] = double(n);
 }
 
+void time_pkd_build(benchmark::State& state, uint64_t n, const PkdBuilderInfo& builder,
+                    std::string_view family, int threads) {
+  const std::span<const Sphere> spheres = scene_of(n, family).spheres;
+  for (auto _ : state) {
+    PkdTree tree;
+    state.SetIterationTime(seconds_of([&] {
+      tree = make_pkd_tree(spheres, {builder.split, kDefaultCutoff, threads});
+    }));
+    benchmark::DoNotOptimize(tree.nodes.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["n"] = double(n);
+}
+
 void time_trace(benchmark::State& state, const TreeView& tree, const Traversal& traversal,
                 int threads) {
   time_trace(state, tree, traversal, Camera{}, threads);

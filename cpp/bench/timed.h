@@ -31,6 +31,11 @@ void time_build(benchmark::State& state, uint64_t n, const BuilderInfo& builder,
 void time_bvh_build(benchmark::State& state, uint64_t n, const BvhBuilderInfo& builder,
                     const BvhConfig& config, std::string_view family = "uniform");
 
+/* Times the P-k-d tree's build from the spheres, as make_pkd_tree makes it: the nodes from the
+   spheres, the build, and the radii where they differ, into fresh buffers each time. */
+void time_pkd_build(benchmark::State& state, uint64_t n, const PkdBuilderInfo& builder,
+                    std::string_view family = "uniform", int threads = 1);
+
 /* The image traced by `trace(camera)` once an iteration, kept from the optimiser. */
 template <class Trace>
 void time_frames(benchmark::State& state, const Camera& camera, Trace trace) {

@@ -11,7 +11,16 @@ from bvhlab_render_secondary_test import CHECKSUM, HITS, RAYS
 from bvhlab_render_test import PNG, USAGE, render
 
 BUILDERS = ["pkd", "pkd_longest"]
-TRAVERSALS = ["pkd", "pkd_packet16", "pkd_packet16_scalar"]
+
+
+def _supported(name: str) -> bool:
+    listed = json.loads(render("--list").stdout)["traversal_registry"]
+    return any(t["name"] == name and t["supported"] for t in listed)
+
+
+# pkd_avx512 has no portable line to fall back on: only where this CPU runs it.
+TRAVERSALS = ["pkd", "pkd_packet16", "pkd_packet16_scalar",
+              *(["pkd_avx512"] if _supported("pkd_avx512") else [])]
 
 
 def report(*args: str) -> dict:

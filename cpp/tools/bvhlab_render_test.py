@@ -110,6 +110,10 @@ def test_list_names_everything_a_script_can_sweep() -> None:
     assert rays["packet16_scalar"] == 16 and rays["binary"] == 1 and rays["wide8_scalar"] == 1
     packets = [t["name"] for t in listed["traversal_registry"] if t["rays_per_packet"] > 1]
     assert listed["registries"]["bvhlab_packet_traversals"].split(",") == packets
+    most = listed["max_spheres"]
+    assert most == 2**30 - 1
+    beyond = render("--spheres", str(most + 1))
+    assert beyond.returncode != 0 and f"--spheres must be from 1 to {most}" in beyond.stderr
 
 
 @pytest.mark.parametrize("args, words", [

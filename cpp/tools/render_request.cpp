@@ -289,8 +289,9 @@ std::string list_json() {
          ", \"embree_traversals\": " + json_names(kEmbreeTraversals) +
          ", \"traversal_registry\": " + traversal_registry_json() +
          ", \"secondary_traversals\": " + json_names(secondary_traversal_names()) +
-         ", \"slabs\": " + json_names(slab_names()) + ", \"registries\": " + registries_json() +
-         "}";
+         ", \"slabs\": " + json_names(slab_names()) +
+         ", \"max_spheres\": " + std::to_string(Node::kMaxPrims - 1) +
+         ", \"registries\": " + registries_json() + "}";
 }
 
 }  // namespace bvhlab::cli

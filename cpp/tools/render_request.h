@@ -57,7 +57,8 @@ RenderRequest render_request(const Options& options);
    --hierarchy, --ao, --secondary-heatmap, in that order, those given. */
 std::vector<OutputRequest> render_outputs(const RenderRequest& r);
 
-/* The scenes, builders, traversals and box tests there are, as one JSON object. */
+/* The scenes, builders, traversals and box tests there are, and the most spheres --spheres
+   takes, as one JSON object. */
 std::string list_json();
 
 }  // namespace bvhlab::cli

@@ -81,7 +81,8 @@ def claim_l(frames: Frames, registries: Registries | None) -> Claim:
         return untested(KEY, ("scene_families",), "Not tested: neither scene_families nor "
                                                   "modern_trees was run.")
     exps, df, where = found
-    t = t1.table(df, registries.scene_families if registries else ())
+    t = t1.table(df, registries.scene_families if registries else (),
+                 registries.pkd_builders if registries else ())
     if t.empty:
         return untested(KEY, exps, f"Not tested: {exps[0]} has no better tree beside the "
                                    "homework tree at a common N.")

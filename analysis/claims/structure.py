@@ -31,14 +31,17 @@ def _family_verdict(better: pd.DataFrame) -> str:
                       for _, r in better.iterrows())
 
 
-def _claim_i_measured(frames: Frames, scene_families: tuple[str, ...]) -> Claim | None:
+def _claim_i_measured(frames: Frames, scene_families: tuple[str, ...],
+                      not_sought: tuple[str, ...]) -> Claim | None:
     """(i) in every family at its largest N with both baselines rendered: supported when in
     each some better tree beats both baselines by the margin and every family with a render was
     judged; refuted when in some family no better tree can. The family of intervals counts every
-    better tree's comparisons, as the best is chosen on the same data."""
+    better tree's comparisons, as the best is chosen on the same data. The builders `not_sought`
+    are left out of the render's trees."""
     sf = frames.get("scene_families")
     if sf is None or not (sf["family"] == tr.FAMILY).any():
         return None
+    sf = sf[~sf["builder"].isin(not_sought)]
     first = tr.table(sf, scene_families)
     k = sum(len(at) for at in tr.judged(first).values()) * len(tr.BASELINES)
     if not k:
@@ -75,9 +78,11 @@ def _claim_i_measured(frames: Frames, scene_families: tuple[str, ...]) -> Claim 
 
 
 def claim_i(frames: Frames, registries: Registries | None) -> Claim:
-    """registries: the builders of the homework's tree are not the better structure sought."""
+    """registries: the builders of the homework's tree are not the better structure sought, nor
+    the P-k-d tree's, which the homework's tree became to save memory, not to trace faster."""
     families = registries.scene_families if registries else ()
-    if (measured := _claim_i_measured(frames, families)) is not None:
+    pkd = registries.pkd_builders if registries else ()
+    if (measured := _claim_i_measured(frames, families, pkd)) is not None:
         return measured
     exps = ("split_axis",)
     homework_tree = set(registries.builders) if registries else set()

@@ -17,7 +17,7 @@ def test_quick_fixture_loads_every_experiment():
     assert set(res.files) == {"homework_table", "insertion_cutoff", "partition_vs_sort",
                               "power_of_two", "split_axis", "slab_test", "traversal",
                               "embree", "modern_trees", "threads", "scene_families",
-                              "secondary"}
+                              "secondary", "scale"}
     assert res.context["bvhlab_experiment"] == "homework_table"
     assert res.registries("traversal").traversals[:4] == ("ordered_axis", "ordered_entry", "stack",
                                                          "recursive")

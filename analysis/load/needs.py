@@ -24,12 +24,14 @@ BENCHMARKS: dict[str, list[tuple[str, dict]]] = {
     "modern_trees": [("BM_Build", {"builder": "homework"}), ("BM_Trace", {"builder": "homework"})],
     "threads": [("BM_Build", {"threads": 1}), ("BM_Trace", {"threads": 1})],
     "scene_families": [("BM_Build", {"builder": "homework"}), ("BM_Trace", {"builder": "homework"})],
+    "scale": [("BM_Process", {})],
     "process_times": [("BM_Process", {})],
 }
 COUNTERS: dict[str, dict[str, tuple[str, ...]]] = {
     "slab_test": {"BM_SlabBatch": ("pairs",), "BM_Trace": ("box_tests_per_ray", "rays")},
     "power_of_two": {"BM_Trace": ("box_tests_per_ray", "sah_cost", "thin_fraction")},
     "process_times": {"BM_Process": ("max_rss_kb", "user_seconds", "sys_seconds")},
+    "scale": {"BM_Process": ("max_rss_kb", "build_seconds")},
     "scene_families": {"BM_Secondary": ("rays", "image_rays")},
 }
 # The experiments a report is made of, in the order their sections come.

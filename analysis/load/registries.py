@@ -11,6 +11,7 @@ from analysis.load.errors import LoadError
 KEYS = {
     "builders": "bvhlab_builders",           # builders of the homework's complete tree
     "bvh_builders": "bvhlab_bvh_builders",   # explicit BVH builders
+    "pkd_builders": "bvhlab_pkd_builders",   # P-k-d tree builders (no boxes)
     "traversals": "bvhlab_traversals",       # every traversal of every tree kind
     "slabs": "bvhlab_slabs",                 # box tests
     "scene_families": "bvhlab_scene_families",
@@ -21,6 +22,7 @@ KEYS = {
 class Registries:
     builders: tuple[str, ...]
     bvh_builders: tuple[str, ...]
+    pkd_builders: tuple[str, ...]
     traversals: tuple[str, ...]
     slabs: tuple[str, ...]
     scene_families: tuple[str, ...]

@@ -10,6 +10,7 @@ from analysis.figures import break_even as fig_break_even
 from analysis.figures import embree as fig_embree
 from analysis.figures import modern_trees as fig_modern_trees
 from analysis.figures import rendering as fig_rendering
+from analysis.figures import scale as fig_scale
 from analysis.figures import secondary as fig_secondary
 from analysis.figures import threads as fig_threads
 from analysis.report.inputs import Inputs
@@ -18,7 +19,9 @@ from analysis.stats import goals
 from analysis.tables import break_even as table_break_even
 from analysis.tables import embree as table_embree
 from analysis.tables import modern_trees as table_modern_trees
+from analysis.tables import pkd as table_pkd
 from analysis.tables import rendering as table_rendering
+from analysis.tables import scale as table_scale
 from analysis.tables import secondary as table_secondary
 from analysis.tables import threads as table_threads
 
@@ -57,7 +60,23 @@ def modern_trees(inp: Inputs, claims: dict[str, Claim], part: Part) -> list[str]
             "keeps the leaves, so they are the same for both forms.", "",
             *_show(part, table_modern_trees, fig_modern_trees, t, "Today's trees"), "",
             f"**Do SAH and EPO rank the trees as their trace times do?** "
-            f"{table_modern_trees.verdict(t)}"]
+            f"{table_modern_trees.verdict(t)}", "", *pkd(inp, part)]
+
+
+def pkd(inp: Inputs, part: Part) -> list[str]:
+    """The balanced P-k-d tree against the fastest BVH, from modern_trees' rows."""
+    registries = inp.ours.registries("modern_trees")
+    t = table_pkd.table(inp.ours.frame("modern_trees"), registries.bvh_builders,
+                        registries.pkd_builders)
+    return ["**The homework tree without boxes.** The balanced P-k-d tree (Wald et al. 2015) "
+            "keeps the homework's median splits and cycling axes but makes every node a sphere, "
+            "in heap order: no boxes and no ids beyond the sphere's own, 16 bytes a sphere in "
+            "all. Its traversal clips the ray's interval at each node's split plane widened by "
+            "the spheres' radius. Set against the fastest BVH traced a ray at a time (its "
+            "structure: nodes, ids and the leaf-ordered spheres it reads):", "",
+            part.table(table_pkd.NAME, table_pkd.markdown(t)), "",
+            f"**Verdict**: {table_pkd.verdict(t)}", "",
+            "**Goal**:", "", goals.checklist(table_pkd.goals_of(t))]
 
 
 def threads(inp: Inputs, claims: dict[str, Claim], part: Part) -> list[str]:
@@ -159,10 +178,28 @@ def break_even(inp: Inputs, claims: dict[str, Claim], part: Part) -> list[str]:
             f"**Verdict on (i), \"{c.hypothesis}\"**: *{c.verdict}*. {c.sentence}"]
 
 
+def scale(inp: Inputs, claims: dict[str, Claim], part: Part) -> list[str]:
+    loaded = inp.ours.files["scale"]
+    memory, most = table_scale.limits(loaded.context)
+    t = table_scale.table(loaded.frame, memory, most)
+    link = part.figure(fig_scale.NAME, fig_scale.figure(loaded.frame, t, memory))
+    return ["The homework stopped at 500,000 spheres on 128 MB (\"the machine didn't seem to "
+            "want to let me do it\"). Each structure's whole run of `bvhlab-render` under "
+            "`/usr/bin/time` (making the spheres, the build, the image), its peak resident "
+            "memory at each N, and the line peak = c + s·N through them: s is what a sphere "
+            "costs, c what the process holds at any N (the libraries it links, the image). Every "
+            "structure is built from the scene's definition; the P-k-d tree's nodes are the "
+            "spheres themselves, with no boxes, ids or leaf-ordered copy beside them.", "",
+            f"![How far each structure scales]({link})", "",
+            part.table(table_scale.NAME, table_scale.markdown(t)), "",
+            f"**Verdict**: {table_scale.verdict(t, memory)}"]
+
+
 SECTIONS = [
     ("Embree alongside", "embree", embree),
     ("Today's trees", "modern_trees", modern_trees),
     ("Every core", "threads", threads),
     ("Secondary rays", "secondary", secondary),
     ("Scene families and break-even", "scene_families", break_even),
+    ("How far each structure scales", "scale", scale),
 ]

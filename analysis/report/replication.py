@@ -16,6 +16,7 @@ from analysis.report.inputs import Inputs
 from analysis.report.part import Part
 from analysis.stats import goals
 from analysis.tables import embree as table_embree
+from analysis.tables import pkd as table_pkd
 from analysis.tables import secondary as table_secondary
 from analysis.tables import threads as table_threads
 from analysis.util import fmt
@@ -107,6 +108,10 @@ def speed_goals(res: MachineResults) -> list[goals.Goal]:
     out: list[goals.Goal] = []
     if (e := res.frame("embree")) is not None:
         out += table_embree.goals_of(table_embree.table(e, res.frame("modern_trees")))
+    if (m := res.frame("modern_trees")) is not None:
+        registries = res.registries("modern_trees")
+        out += table_pkd.goals_of(table_pkd.table(m, registries.bvh_builders,
+                                                  registries.pkd_builders))
     if (t := res.frame("threads")) is not None:
         out += table_threads.goals_of(table_threads.table(t))
     if (r := res.frame("secondary")) is not None:

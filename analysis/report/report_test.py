@@ -66,8 +66,8 @@ def test_every_section_is_there(made):
 def test_every_figure_is_a_png(made):
     links = re.findall(r"!\[[^\]]*\]\(([^)]+)\)", made["md"])
     figures = [l for l in links if l.startswith("figures/")]
-    assert len(figures) == 18
-    for name in ("embree", "modern_trees", "threads", "break_even", "rendering"):
+    assert len(figures) == 19
+    for name in ("embree", "modern_trees", "threads", "break_even", "rendering", "scale"):
         assert f"figures/{name}.png" in figures
     for link in links:
         path = (made["out"] / link).resolve()
@@ -84,7 +84,7 @@ def test_html_is_self_contained(made):
     html = made["html"]
     assert html.startswith("<!DOCTYPE html>")
     assert 'src="figures/' not in html and 'src="../' not in html
-    assert html.count('src="data:image/png;base64,') == 18 + len(IMAGES)
+    assert html.count('src="data:image/png;base64,') == 19 + len(IMAGES)
     assert "<table>" in html
 
 
@@ -227,9 +227,15 @@ def test_sections_beyond_the_homework_follow_the_fixture(made):
     # Embree's goals need N = 10^6 and 10^7; the quick run measures the thread goals only.
     assert secondary.count("- [") == 6 and secondary.count("**not measured**") == 4
     assert "occlusion: bvhlab's fastest on one thread >= 1.8x on 2 threads" in secondary
-    # One goal line per configuration: the homework build, its recursive trace, the packets',
-    # and the two traces of the diffuse rays.
-    assert threads.count("- [") == 5 and "build speedup >= 1.8x on 2 cores (homework" in threads
+    # One goal line per configuration: the builds of the homework tree, sweep SAH and the P-k-d
+    # tree, the homework's recursive trace, the packets', the two traces of the diffuse rays; and
+    # the best-quality build's share on 2 threads, which needs N = 10^6.
+    assert threads.count("- [") == 8 and "build speedup >= 1.8x on 2 cores (homework" in threads
+    assert ("sah_sweep build on 2 threads <= 0.55x its one-thread time at N = 1,000,000 — "
+            "**not measured**") in threads
+    modern = md.split("### 3.9 ")[1].split("### 3.10")[0]
+    assert "The homework tree without boxes" in modern and "| 100,000 | pkd |" in modern
+    assert "P-k-d single ray <= 1.5x the fastest BVH's single ray at N = 1,000,000" in modern
     assert "trace speedup >= 1.8x on 2 cores (sah_binned / packet16_avx512" in threads
     assert "secondary trace speedup >= 1.8x on 2 cores (sah_binned / packet16_avx512, 1 spp" \
         in threads

@@ -51,8 +51,9 @@ def growth(inp: Inputs, claims: dict[str, Claim], part: Part) -> list[str]:
 
 
 def one_sample(inp: Inputs, claims: dict[str, Claim], part: Part) -> list[str]:
-    t = table_one_sample.table(inp.ours.frame("scene_families"),
-                               inp.ours.registries("scene_families").scene_families)
+    registries = inp.ours.registries("scene_families")
+    t = table_one_sample.table(inp.ours.frame("scene_families"), registries.scene_families,
+                               registries.pkd_builders)
     return ["**One sample per pixel** (claim (l)): each better tree's cold build + one image "
             "against the homework tree's, at each family's largest N (the break-even rows "
             "above; k* with Fieller's interval over processes). Each tree is traced by its "

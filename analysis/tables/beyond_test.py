@@ -93,8 +93,10 @@ def test_modern_trees_table_and_ranking():
               if b["run_name"].startswith("BM_Build/builder:sah_sweep/")}
     assert not math.isnan(r.collapse) and [str(r.leaf)] == sorted(leaves)
     rank = table_modern_trees.ranking(t)
+    # The trees with boxes, so an SAH cost: the P-k-d tree has none.
     traced = {b["run_name"].split("builder:")[1].split("/")[0] for b in data["benchmarks"]
-              if b["run_name"].startswith("BM_Trace/") and b["run_name"].endswith("/n:100000")}
+              if b["run_name"].startswith("BM_Trace/") and b["run_name"].endswith("/n:100000")
+              and "sah_cost" in b}
     assert rank.points == len(traced) >= 4 and rank.n == 100000
     b = table_modern_trees.trees(t)
     assert rank.epo_rho == pytest.approx(b["epo"].rank().corr(b["trace"].rank()))

@@ -1,6 +1,7 @@
 """reports/tables/modern_trees.md: today's trees beside the homework's: build, collapse to
 8-wide nodes and trace per builder and traversal (medians, 95% intervals), with each tree's
-quality: SAH cost, EPO, nodes, leaves, depth, bytes per sphere, box tests per ray. And
+quality: SAH cost, EPO, nodes, leaves, depth, bytes per sphere (the tree's, and its whole
+structure's with the spheres), box tests per ray. And
 whether SAH cost and EPO rank the trees as their measured trace times do (Spearman)."""
 from __future__ import annotations
 
@@ -16,7 +17,7 @@ from analysis.util import fmt
 NAME = "modern_trees"
 BASELINE = "homework"
 QUALITY = ("sah_cost", "epo", "epo_stderr", "nodes", "leaves", "depth", "bytes_per_sphere",
-           "box_tests_per_ray")
+           "structure_bytes_per_sphere", "box_tests_per_ray")
 
 
 def _ci(prefix: str, x: pd.Series) -> dict:
@@ -55,21 +56,24 @@ def table(df: pd.DataFrame) -> pd.DataFrame:
 def markdown(t: pd.DataFrame) -> str:
     header = ["N", "builder", "leaf ≤", "traversal", "build", "collapse", "trace",
               f"trace ÷ {BASELINE} recursive", "SAH cost", "EPO", "nodes", "leaves", "depth",
-              "bytes / sphere", "box tests / ray"]
+              "bytes / sphere", "with spheres", "box tests / ray"]
     rows = [[fmt.count(r.n), r.builder, str(r.leaf), r.traversal,
              fmt.seconds_ci(r.build, r.build_lo, r.build_hi),
              fmt.seconds_ci(r.collapse, r.collapse_lo, r.collapse_hi),
              fmt.seconds_ci(r.trace, r.trace_lo, r.trace_hi),
              fmt.ratio_ci(r.ratio, r.ratio_lo, r.ratio_hi), fmt.sig(r.sah_cost, 4),
-             f"{fmt.sig(r.epo, 3)} ± {fmt.sig(r.epo_stderr, 1)}", fmt.count(r.nodes),
+             "–" if np.isnan(r.epo) else f"{fmt.sig(r.epo, 3)} ± {fmt.sig(r.epo_stderr, 1)}",
+             fmt.count(r.nodes),
              fmt.count(r.leaves), fmt.number(r.depth), fmt.sig(r.bytes_per_sphere),
-             fmt.sig(r.box_tests_per_ray)] for r in t.itertuples()]
-    return fmt.markdown_table(header, rows, align="llll" + "r" * 11)
+             fmt.sig(r.structure_bytes_per_sphere), fmt.sig(r.box_tests_per_ray)]
+            for r in t.itertuples()]
+    return fmt.markdown_table(header, rows, align="llll" + "r" * 12)
 
 
 def trees(t: pd.DataFrame) -> pd.DataFrame:
-    """At the largest N, each tree (builder) at its fastest traversal, fastest first."""
-    at = t[t["n"] == t["n"].max()]
+    """At the largest N, each tree (builder) with boxes, so an SAH cost, at its fastest
+    traversal, fastest first."""
+    at = t[(t["n"] == t["n"].max()) & t["sah_cost"].notna()]
     best = at.loc[at.groupby("builder")["trace"].idxmin()]
     return best.sort_values("trace").reset_index(drop=True)
 

@@ -29,9 +29,11 @@ def _series(df: pd.DataFrame, scene: str, n: int, builder: str,
     return build, trace
 
 
-def table(df: pd.DataFrame, scene_families: tuple[str, ...]) -> pd.DataFrame:
-    """df: scene_families (or break_even.from_modern_trees) rows."""
-    be = tb.table(df, scene_families)
+def table(df: pd.DataFrame, scene_families: tuple[str, ...],
+          not_sought: tuple[str, ...] = ()) -> pd.DataFrame:
+    """df: scene_families (or break_even.from_modern_trees) rows; the builders `not_sought` (the
+    P-k-d tree's, made to save memory, not to trace faster) are not among the better trees."""
+    be = tb.table(df[~df["builder"].isin(not_sought)], scene_families)
     at_largest = tb.largest(be)
     k = sum(len(at) for at in at_largest.values())
     level = stats.bonferroni(max(1, k))

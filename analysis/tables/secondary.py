@@ -25,9 +25,10 @@ KEYS = ["n", "spp", "query", "threads"]
 
 
 def _config(r: pd.Series) -> str:
-    builder, leaf, traversal = str(r["builder"]), field_text(r["leaf"]), str(r["traversal"])
-    if builder.startswith(EMBREE):
+    builder, leaf, traversal = str(r["builder"]), r.get("leaf"), str(r["traversal"])
+    if builder.startswith(EMBREE) or leaf is None or pd.isna(leaf):  # no leaves of bvhlab's
         return f"{builder} / {traversal}"
+    leaf = field_text(leaf)
     return f"{builder} (leaf {leaf}) / {traversal}" if builder != "homework" else \
         f"homework / {traversal}"
 

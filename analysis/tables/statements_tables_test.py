@@ -42,8 +42,11 @@ def test_footprint_from_the_quick_run():
 
 def test_one_sample_from_the_quick_run():
     loaded = load_file(QUICK / "scene_families.json")
-    t = one_sample.table(loaded.frame, loaded.registries.scene_families)
-    assert len(t) == 8 and set(t["n"]) == {10_000}
+    t = one_sample.table(loaded.frame, loaded.registries.scene_families,
+                         loaded.registries.pkd_builders)
+    assert len(t) == 8 and set(t["n"]) == {10_000} and "pkd" not in set(t["builder"])
+    # The P-k-d tree is in the run; only the builders not sought leave it out.
+    assert "pkd" in set(one_sample.table(loaded.frame, loaded.registries.scene_families)["builder"])
     assert t["level"].iloc[0] == pytest.approx(1 - 0.05 / 8)
     assert set(t["verdict"]) <= {"supported", "refuted", "inconclusive"}
     assert "99.38%" in one_sample.markdown(t)

@@ -1,7 +1,8 @@
-"""reports/tables/threads.md: each build (warm), trace and secondary-trace (the image's diffuse
-rays) configuration on 1 and more threads: medians with 95% intervals and the speedup over one
-thread of the same configuration, with a bootstrap interval; and the speed goal of at least 1.8x
-on 2 cores for each."""
+"""reports/tables/threads.md: each build (the homework's warm, the others into fresh buffers),
+trace and secondary-trace (the image's diffuse rays) configuration on 1 and more threads:
+medians with 95% intervals and the speedup over one thread of the same configuration, with a
+bootstrap interval; the speed goal of at least 1.8x on 2 cores for each, and the best-quality
+build's time share on 2 threads."""
 from __future__ import annotations
 
 import pandas as pd
@@ -9,10 +10,12 @@ import pandas as pd
 from analysis import stats
 from analysis.load.names import field_text
 from analysis.stats import goals
+from analysis.tables.embree import BEST_QUALITY
 from analysis.util import fmt
 
 NAME = "threads"
 GOAL = 1.8
+BEST_QUALITY_GOAL = 0.55  # the best-quality build's time on 2 threads, a share of one thread's
 WHAT = {"BM_Build": "build", "BM_Trace": "trace", "BM_Secondary": "secondary trace"}
 
 
@@ -66,7 +69,21 @@ def goals_of(t: pd.DataFrame) -> list[goals.Goal]:
             out.append(goals.check(f"{text} ({config}, N = {fmt.count(r.n)})",
                                    stats.Estimate(r.speedup, r.speedup_lo, r.speedup_hi), GOAL,
                                    at_most=False))
-    return out
+    return out + [_best_quality_goal(t)]
+
+
+def _best_quality_goal(t: pd.DataFrame) -> goals.Goal:
+    """The best-quality build on 2 threads at most BEST_QUALITY_GOAL of its own one-thread time
+    at N = 10^6: the inverse of its speedup, interval and all."""
+    text = (f"{BEST_QUALITY} build on 2 threads <= {BEST_QUALITY_GOAL}x its one-thread time at "
+            f"N = {fmt.count(10**6)}")
+    rows = t[(t["what"] == "build") & (t["config"] == BEST_QUALITY) & (t["threads"] == 2) &
+             (t["n"] == 10**6)]
+    if rows.empty:
+        return goals.check(text, None, BEST_QUALITY_GOAL)
+    r = rows.iloc[0]
+    return goals.check(text, stats.Estimate(1 / r.speedup, 1 / r.speedup_hi, 1 / r.speedup_lo),
+                       BEST_QUALITY_GOAL)
 
 
 def verdict(t: pd.DataFrame) -> str:

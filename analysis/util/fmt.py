@@ -83,8 +83,8 @@ def number(x: float) -> str:
 
 
 def count(n: float) -> str:
-    """100000 -> '100,000'; 1e7 -> '10,000,000'."""
-    return f"{int(n):,}"
+    """100000 -> '100,000'; 1e7 -> '10,000,000'; NaN (not defined for the row) -> '–'."""
+    return "–" if math.isnan(n) else f"{int(n):,}"
 
 
 def p_value(p: float) -> str:

@@ -39,7 +39,8 @@ struct BinnedSplitter {
     return ids;
   }
 
-  Split split(uint32_t begin, uint32_t end, bool median) {
+  /* On one thread whatever `threads` says: only the subtrees are built on several. */
+  Split split(uint32_t begin, uint32_t end, bool median, int /*threads*/) {
     Box4 cbox;
     for (uint32_t i = begin; i < end; ++i) {
       const __m128 c = refs[i].centroid2();

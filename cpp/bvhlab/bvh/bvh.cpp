@@ -13,9 +13,11 @@ constexpr std::array kBvhBuilders{
     BvhBuilderInfo{"sah_binned",
                    "binned SAH (Wald 2007): centroid bins on each axis, best of the three",
                    build_sah_binned, 32},
-    // Three sorted orders of references, a partition scratch, the sort's keys, the suffix costs.
+    // Three sorted orders of references, the suffix costs, the sides, and then either the sort's
+    // keys and a partition scratch or, on several threads once the keys are freed, two scratches:
+    // the peak on several threads (one thread's is 16 bytes less).
     BvhBuilderInfo{"sah_sweep", "full sweep SAH: every split of each axis' sorted order",
-                   build_sah_sweep, 3 * 32 + 32 + 16 + 3 * 4 + 1},
+                   build_sah_sweep, 3 * 32 + 3 * 4 + 1 + 2 * 32},
     BvhBuilderInfo{"lbvh",
                    "LBVH (Karras 2012): 30-bit Morton codes, split at the highest differing bit",
                    build_lbvh, 16},

@@ -4,6 +4,7 @@
 
 #include <cstring>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bvhlab/scene/scene_family.h"
@@ -51,29 +52,35 @@ TEST(BvhBuilders, SameInputSameTree) {
 }
 
 // A node's two subtrees built on other threads are laid out as one thread lays them out: the SAH
-// builders (the others ignore the count), small trees whose parallel part ends in leaves and
-// trees split below the parallel grain too.
+// builders (the others ignore the count), small trees whose parallel part ends in leaves, trees
+// split below the parallel grain too, and trees whose sorts and top sweeps are cut between
+// threads (sah_sweep's sweeps from 2^14 primitives, its sorts from 2^15), with equal costs on
+// both sides of the cut.
 TEST(BvhBuilders, TheSameTreeOnAnyThreadCount) {
+  std::vector<std::pair<std::string, std::vector<Aabb>>> inputs;
   for (const SceneFamily& family : scene_families())
-    for (const uint32_t n : {1u, 2u, 3u, 9u, 33u, 5000u, 20000u}) {
-      const std::vector<Aabb> boxes = test::sphere_boxes(make_scene(family, n).spheres);
-      for (const char* name : {"sah_binned", "sah_sweep"})
-        for (BvhConfig config : test::test_configs()) {
-          const BvhBuilderInfo& b = *find_bvh_builder(name);
-          const Bvh one = b.build(boxes, config);
-          for (const int threads : {2, 3, 4, 8}) {
-            config.threads = threads;
-            const Bvh many = b.build(boxes, config);
-            ASSERT_EQ(many.prim_ids, one.prim_ids) << name << " " << n << " " << threads;
-            ASSERT_EQ(many.nodes.size(), one.nodes.size()) << name << " " << n << " " << threads;
-            for (std::size_t i = 0; i < one.nodes.size(); ++i)
-              ASSERT_TRUE(many.nodes[i].first == one.nodes[i].first &&
-                          many.nodes[i].count == one.nodes[i].count &&
-                          std::memcmp(&many.nodes[i].box, &one.nodes[i].box, sizeof(Aabb)) == 0)
-                  << name << " n " << n << ", " << threads << " threads, node " << i;
-          }
+    for (const uint32_t n : {1u, 2u, 3u, 9u, 33u, 5000u, 20000u, 70000u})
+      inputs.emplace_back(std::string(family.name) + " " + std::to_string(n),
+                          test::sphere_boxes(make_scene(family, n).spheres));
+  inputs.emplace_back("equal boxes",
+                      std::vector<Aabb>(40000, Aabb{{0.5f, 0.5f, 0.5f}, {0.6f, 0.6f, 0.6f}}));
+  for (const auto& [input, boxes] : inputs)
+    for (const char* name : {"sah_binned", "sah_sweep"})
+      for (BvhConfig config : test::test_configs()) {
+        const BvhBuilderInfo& b = *find_bvh_builder(name);
+        const Bvh one = b.build(boxes, config);
+        for (const int threads : {2, 3, 4, 8}) {
+          config.threads = threads;
+          const Bvh many = b.build(boxes, config);
+          ASSERT_EQ(many.prim_ids, one.prim_ids) << name << " " << input << " " << threads;
+          ASSERT_EQ(many.nodes.size(), one.nodes.size()) << name << " " << input << " " << threads;
+          for (std::size_t i = 0; i < one.nodes.size(); ++i)
+            ASSERT_TRUE(many.nodes[i].first == one.nodes[i].first &&
+                        many.nodes[i].count == one.nodes[i].count &&
+                        std::memcmp(&many.nodes[i].box, &one.nodes[i].box, sizeof(Aabb)) == 0)
+                << name << " " << input << ", " << threads << " threads, node " << i;
         }
-    }
+      }
 }
 
 // Equal boxes leave no centroid extent to bin or sort by: every builder must fall back to

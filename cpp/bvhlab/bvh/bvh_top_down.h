@@ -30,13 +30,13 @@ struct Split {
 
 /* Top-down construction over the splitter's order of the primitives: `splitter.bounds(begin,
    end)` is the box of order[begin, end) (asked for the root only), `splitter.split(begin, end,
-   median)` reorders it so that [begin, mid) is the left child and returns the Split, begin < mid
-   < end (with `median` it must split at the object median, which bounds the depth by
-   kBvhMaxDepth), and `splitter.prim_ids()` is the final order. A node of at most max_leaf_size
-   primitives is a leaf. Children are laid out side by side in depth-first order, left subtree
-   first. On config.threads threads the two subtrees of a node are built at once, down to where
-   there is a thread each: the splitter must then split disjoint ranges concurrently, and the
-   tree is the one thread's, node for node. */
+   median, threads)` reorders it so that [begin, mid) is the left child and returns the Split,
+   begin < mid < end (with `median` it must split at the object median, which bounds the depth by
+   kBvhMaxDepth; `threads` it may use, the same split on any count), and `splitter.prim_ids()` is
+   the final order. A node of at most max_leaf_size primitives is a leaf. Children are laid out
+   side by side in depth-first order, left subtree first. On config.threads threads the two
+   subtrees of a node are built at once, down to where there is a thread each: the splitter must
+   then split disjoint ranges concurrently, and the tree is the one thread's, node for node. */
 template <class Splitter>
 Bvh build_top_down(uint32_t n, const BvhConfig& config, Splitter& splitter);
 
@@ -59,7 +59,7 @@ std::vector<BvhNode> subtree(const Task& root, const BvhConfig& config, Splitter
   const uint32_t leaf_size = std::max(config.max_leaf_size, 1u);
   const uint32_t size = root.end - root.begin;
   if (threads > 1 && size > std::max(leaf_size, kParallelGrain)) {
-    const Split s = splitter.split(root.begin, root.end, root.depth >= kMedianDepth);
+    const Split s = splitter.split(root.begin, root.end, root.depth >= kMedianDepth, threads);
     std::vector<BvhNode> left, right;
     run_both(
         [&] {
@@ -95,7 +95,7 @@ std::vector<BvhNode> subtree(const Task& root, const BvhConfig& config, Splitter
     const uint32_t count = t.end - t.begin;
     nodes[at] = {t.box, t.begin, count};
     if (count <= leaf_size) continue;
-    const Split s = splitter.split(t.begin, t.end, t.depth >= kMedianDepth);
+    const Split s = splitter.split(t.begin, t.end, t.depth >= kMedianDepth, 1);
     const uint32_t child = uint32_t(nodes.size());
     nodes[at] = {t.box, child, 0};
     nodes.resize(nodes.size() + 2);

@@ -30,17 +30,24 @@ void run_both(First&& first, Second&& second) {
   if (error) std::rethrow_exception(error);
 }
 
+/* Calls fn(begin, end, chunk) for the `chunks` contiguous chunks [n chunk / chunks, n (chunk + 1)
+   / chunks) of [0, n) at once, a thread each, for passes whose chunks keep state of their own. */
+template <class Fn>
+void for_each_chunk(std::size_t n, std::size_t chunks, Fn&& fn) {
+  const auto run = [&](std::size_t c) { fn(n * c / chunks, n * (c + 1) / chunks, c); };
+  std::vector<std::jthread> pool;
+  for (std::size_t c = 1; c < chunks; ++c) pool.emplace_back(run, c);
+  run(0);
+}
+
 /* Calls fn(i) for i in [0, n), in `threads` contiguous chunks run concurrently. */
 template <class Fn>
 void parallel_for(std::size_t n, int threads, Fn&& fn) {
   const std::size_t chunks = std::clamp<std::size_t>(std::size_t(std::max(threads, 1)), 1,
                                                      std::max<std::size_t>(n / 4096, 1));
-  const auto run = [&](std::size_t c) {
-    for (std::size_t i = n * c / chunks, end = n * (c + 1) / chunks; i < end; ++i) fn(i);
-  };
-  std::vector<std::jthread> pool;
-  for (std::size_t c = 1; c < chunks; ++c) pool.emplace_back(run, c);
-  run(0);
+  for_each_chunk(n, chunks, [&](std::size_t begin, std::size_t end, std::size_t) {
+    for (std::size_t i = begin; i < end; ++i) fn(i);
+  });
 }
 
 /* Calls fn(i) for i in [0, n) on `threads` threads, each taking the next i when it is done with

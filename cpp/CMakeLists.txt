@@ -13,6 +13,8 @@ add_library(bvhlab STATIC
   bvhlab/bvh/bvh.cpp
   bvhlab/bvh/build_sah_binned.cpp
   bvhlab/bvh/build_sah_sweep.cpp
+  bvhlab/bvh/build_sah_hybrid.cpp
+  bvhlab/bvh/sorted_refs.cpp
   bvhlab/bvh/build_lbvh.cpp
   bvhlab/bvh/build_homework_bvh.cpp
   bvhlab/bvh/quality.cpp

@@ -227,11 +227,11 @@ def test_sections_beyond_the_homework_follow_the_fixture(made):
     # Embree's goals need N = 10^6 and 10^7; the quick run measures the thread goals only.
     assert secondary.count("- [") == 6 and secondary.count("**not measured**") == 4
     assert "occlusion: bvhlab's fastest on one thread >= 1.8x on 2 threads" in secondary
-    # One goal line per configuration: the builds of the homework tree, sweep SAH and the P-k-d
-    # tree, the homework's recursive trace, the packets', the two traces of the diffuse rays; and
-    # the best-quality build's share on 2 threads, which needs N = 10^6.
-    assert threads.count("- [") == 8 and "build speedup >= 1.8x on 2 cores (homework" in threads
-    assert ("sah_sweep build on 2 threads <= 0.55x its one-thread time at N = 1,000,000 — "
+    # One goal line per configuration: the builds of the homework tree, sweep and hybrid SAH and
+    # the P-k-d tree, the homework's recursive trace, the packets', the two traces of the diffuse
+    # rays; and the best-quality build's share on 2 threads, which needs N = 10^6.
+    assert threads.count("- [") == 9 and "build speedup >= 1.8x on 2 cores (homework" in threads
+    assert ("sah_hybrid build on 2 threads <= 0.55x its one-thread time at N = 1,000,000 — "
             "**not measured**") in threads
     modern = md.split("### 3.9 ")[1].split("### 3.10")[0]
     assert "The homework tree without boxes" in modern and "| 100,000 | pkd |" in modern

@@ -69,12 +69,12 @@ def test_embree_goals_met_missed_or_not_measured():
     limit = table_embree.TRACE_GOAL
     assert got[0].status == (goals.MET if fastest.ratio_hi <= limit else
                              goals.MISSED if fastest.ratio_lo > limit else goals.UNDECIDED)
-    best = got[3]  # sah_sweep's build, timed in Embree's run, so no cross-run caveat
+    best = got[3]  # sah_hybrid's build, timed in Embree's run, so no cross-run caveat
     assert best.status in (goals.MET, goals.MISSED, goals.UNDECIDED) and "different runs" not in best.note
     no_bvh = _frame("embree")
-    no_bvh = no_bvh[~no_bvh["builder"].isin(["sah_binned", "sah_sweep"])]
+    no_bvh = no_bvh[~no_bvh["builder"].isin(["sah_binned", "sah_sweep", "sah_hybrid"])]
     alone = table_embree.goals_of(table_embree.table(no_bvh))
-    assert "Needs sah_sweep in embree.json or modern_trees.json" in alone[3].note
+    assert "Needs sah_hybrid in embree.json or modern_trees.json" in alone[3].note
 
 
 def test_goal_lines():
@@ -218,7 +218,7 @@ def test_claim_i_without_break_even_names_builders_beyond_the_homework_tree():
     split = load_file(QUICK / "split_axis.json").frame
     frames = {"split_axis": split, "embree": loaded.frame}
     c = claim_i(frames, loaded.registries)
-    assert "embree_medium, sah_binned, sah_sweep are in the results" in c.sentence
+    assert "embree_medium, sah_binned, sah_hybrid, sah_sweep are in the results" in c.sentence
     assert "homework" not in c.sentence.split("are in the results")[0]
     c = claim_i({"split_axis": split}, loaded.registries)
     assert c.sentence.startswith("Not tested yet: the results hold only the homework's tree")

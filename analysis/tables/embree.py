@@ -15,7 +15,9 @@ from analysis.util import fmt
 NAME = "embree"
 BASE_BUILD = "embree_medium"
 MODERN = "modern_trees"
-BEST_QUALITY = "sah_sweep"
+# The best-quality builder at speed: the exact sweep's splits but at the largest nodes, binned;
+# the goal's note gives every builder's SAH beside it, the exact sweep's too.
+BEST_QUALITY = "sah_hybrid"
 
 
 def _sel(df: pd.DataFrame, family: str, **where: object) -> pd.DataFrame:

@@ -18,6 +18,10 @@ constexpr std::array kBvhBuilders{
     // the peak on several threads (one thread's is 16 bytes less).
     BvhBuilderInfo{"sah_sweep", "full sweep SAH: every split of each axis' sorted order",
                    build_sah_sweep, 3 * 32 + 3 * 4 + 1 + 2 * 32},
+    // sah_sweep's buffers but the sort's keys, which are only of one run at a time.
+    BvhBuilderInfo{"sah_hybrid",
+                   "binned SAH (32 bins) at nodes of 2^12 primitives or more, sweep SAH below",
+                   build_sah_hybrid, 3 * 32 + 3 * 4 + 1 + 2 * 32},
     BvhBuilderInfo{"lbvh",
                    "LBVH (Karras 2012): 30-bit Morton codes, split at the highest differing bit",
                    build_lbvh, 16},

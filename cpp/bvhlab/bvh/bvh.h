@@ -74,7 +74,7 @@ struct BvhBuilderInfo {
   uint32_t fixed_leaf_size = 0;
 };
 
-/* sah_binned, sah_sweep, lbvh, homework_bvh. */
+/* sah_binned, sah_sweep, sah_hybrid, lbvh, homework_bvh. */
 std::span<const BvhBuilderInfo> bvh_builders();
 /* The builder with this name, or nullptr. */
 const BvhBuilderInfo* find_bvh_builder(std::string_view name);
@@ -82,6 +82,8 @@ const BvhBuilderInfo* find_bvh_builder(std::string_view name);
 /* One file each. At most 2^30 primitives (Node::kMaxPrims, as the homework tree). */
 Bvh build_sah_binned(std::span<const Aabb> boxes, const BvhConfig& config);
 Bvh build_sah_sweep(std::span<const Aabb> boxes, const BvhConfig& config);
+/* Binned SAH at the nodes of 2^12 primitives or more, sweep SAH below. */
+Bvh build_sah_hybrid(std::span<const Aabb> boxes, const BvhConfig& config);
 Bvh build_lbvh(std::span<const Aabb> boxes, const BvhConfig& config);
 /* The homework builder's tree (homework/build.h's "homework": quickselect median splits, cutoff
    8, axes cycling x, y, z; one primitive a leaf) converted to a Bvh (homework_bvh.h), so that the

@@ -33,8 +33,8 @@ TEST_P(BvhBuilders, EveryTreeIsValid) {
 }
 
 TEST(BvhBuilders, RegistryNamesThem) {
-  ASSERT_EQ(bvh_builders().size(), 4u);
-  for (const char* name : {"sah_binned", "sah_sweep", "lbvh", "homework_bvh"})
+  ASSERT_EQ(bvh_builders().size(), 5u);
+  for (const char* name : {"sah_binned", "sah_sweep", "sah_hybrid", "lbvh", "homework_bvh"})
     EXPECT_NE(find_bvh_builder(name), nullptr) << name;
   EXPECT_EQ(find_bvh_builder("homework"), nullptr);
 }
@@ -54,8 +54,8 @@ TEST(BvhBuilders, SameInputSameTree) {
 // A node's two subtrees built on other threads are laid out as one thread lays them out: the SAH
 // builders (the others ignore the count), small trees whose parallel part ends in leaves, trees
 // split below the parallel grain too, and trees whose sorts and top sweeps are cut between
-// threads (sah_sweep's sweeps from 2^14 primitives, its sorts from 2^15), with equal costs on
-// both sides of the cut.
+// threads (sah_sweep's sweeps from 2^14 primitives, its sorts from 2^15, sah_hybrid's binned
+// nodes from 2^14), with equal costs on both sides of the cut.
 TEST(BvhBuilders, TheSameTreeOnAnyThreadCount) {
   std::vector<std::pair<std::string, std::vector<Aabb>>> inputs;
   for (const SceneFamily& family : scene_families())
@@ -65,7 +65,7 @@ TEST(BvhBuilders, TheSameTreeOnAnyThreadCount) {
   inputs.emplace_back("equal boxes",
                       std::vector<Aabb>(40000, Aabb{{0.5f, 0.5f, 0.5f}, {0.6f, 0.6f, 0.6f}}));
   for (const auto& [input, boxes] : inputs)
-    for (const char* name : {"sah_binned", "sah_sweep"})
+    for (const char* name : {"sah_binned", "sah_sweep", "sah_hybrid"})
       for (BvhConfig config : test::test_configs()) {
         const BvhBuilderInfo& b = *find_bvh_builder(name);
         const Bvh one = b.build(boxes, config);

@@ -124,5 +124,19 @@ TEST(BvhQuality, SahBuildersBeatTheHomeworkTree) {
   EXPECT_LT(sweep, binned * 1.02);
 }
 
+// The hybrid bins only its nodes of 2^12 primitives or more, whose splits binning approximates
+// best: its tree costs nearly what the exact sweep's does, and less than binning throughout.
+TEST(BvhQuality, TheHybridIsNearlyTheSweep) {
+  const test::TestScene s(40000);
+  const std::vector<Aabb> boxes = test::sphere_boxes(s.spheres);
+  const BvhConfig config{8, 16};
+  const double binned = bvh_quality(build_sah_binned(boxes, config), s.spheres, 0).sah_cost;
+  const double sweep = bvh_quality(build_sah_sweep(boxes, config), s.spheres, 0).sah_cost;
+  const double hybrid = bvh_quality(build_sah_hybrid(boxes, config), s.spheres, 0).sah_cost;
+  EXPECT_NE(hybrid, sweep);  // its top is binned
+  EXPECT_LT(hybrid, sweep * 1.005);
+  EXPECT_LT(hybrid, binned);
+}
+
 }  // namespace
 }  // namespace bvhlab

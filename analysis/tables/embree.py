@@ -18,6 +18,7 @@ MODERN = "modern_trees"
 # The best-quality builder at speed: the exact sweep's splits but at the largest nodes, binned;
 # the goal's note gives every builder's SAH beside it, the exact sweep's too.
 BEST_QUALITY = "sah_hybrid"
+BEST_QUALITY_IS = "the exact sweep's splits but at its largest nodes"
 
 
 def _sel(df: pd.DataFrame, family: str, **where: object) -> pd.DataFrame:
@@ -169,8 +170,8 @@ def goals_of(t: pd.DataFrame) -> list[goals.Goal]:
 def _quality_goal(t: pd.DataFrame, rows: pd.DataFrame, note: str) -> goals.Goal:
     """Build time <= Embree's with an SAH (Embree's cost model) no higher than its tree's: missed
     if either fails. The note names each bvhlab builder's ratio and SAH beside Embree's."""
-    text = (f"best-quality builder ({BEST_QUALITY}) <= 1.0x Embree's build time at N = "
-            "1,000,000, with an SAH cost no higher than Embree's tree")
+    text = (f"best-quality builder ({BEST_QUALITY}: {BEST_QUALITY_IS}) <= 1.0x Embree's build time "
+            "at N = 1,000,000, with an SAH cost no higher than Embree's tree")
     builds = t[(t["what"] == "build") & (t["n"] == 10**6) & (t["source"] == NAME)]
     base = builds[builds["config"] == BASE_BUILD]
     est = _est(rows)

@@ -1,8 +1,8 @@
 #pragma once
 // A node's centroid bins (Wald 2007, "On fast Construction of SAH-based Bounding Volume
-// Hierarchies"): config.bins equal bins of the centroids' extent on each axis, each with its
-// primitives' box and count, and the cheapest split at a boundary between bins, from one sweep
-// over the bins each way. Lanes 1 to 3 are x, y, z, as in PrimRef.
+// Hierarchies"): equal bins of the centroids' extent on each axis (8 to BvhConfig::kMaxBins), each
+// with its primitives' box and count, and the cheapest split at a boundary between bins, from one
+// sweep over the bins each way. Lanes 1 to 3 are x, y, z, as in PrimRef.
 
 #include <immintrin.h>
 

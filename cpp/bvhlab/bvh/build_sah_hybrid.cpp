@@ -1,9 +1,10 @@
 // Hybrid SAH: binned SAH (bins.h, Wald 2007) at the nodes of kSweepBelow primitives or more,
 // where bins of many primitives each approximate the exact costs closely, and the full sweep SAH
 // (sweep_splitter.h) below. A large node's primitives come from memory, not cache: binning reads
-// them twice, then writes them to their sides and back, where the sweep reads them six times and
-// partitions its two other orders too. The sweep's three sorted orders are made run by run, as a
-// binned split reaches a run below kSweepBelow, in cache, instead of three sorts of the whole.
+// them three times (the centroids' box, the bins, the partition) and writes them twice (to their
+// sides and back), where the sweep reads them six times and partitions its two other orders too.
+// The sweep's three sorted orders are made run by run, as a binned split reaches a run below
+// kSweepBelow, in cache, instead of three sorts of the whole.
 
 #include <algorithm>
 #include <array>
@@ -41,7 +42,8 @@ struct HybridSplitter {
      halves' counts. Stable, as on one thread: the same tree on any count. */
   Split split(uint32_t begin, uint32_t end, bool median, int threads) {
     const uint32_t n = end - begin;
-    if (n < kSweepBelow) return sweep.split(begin, end, median, threads);
+    // Swept nodes are below SweepSplitter::kParallelSweep: one thread, no second scratch.
+    if (n < kSweepBelow) return sweep.split(begin, end, median, 1);
     if (!median) {
       const bool parallel = threads > 1 && n >= SweepSplitter::kParallelSweep;
       const uint32_t half = parallel ? begin + n / 2 : end;
@@ -79,8 +81,10 @@ struct HybridSplitter {
         return {mid, s->left.aabb(), s->right.aabb()};
       }
     }
-    sort(begin, end);  // the sweep's median split, or its split where no axis has extent
-    return sweep.split(begin, end, median, threads);
+    // The sweep's median split, or its split where no axis has extent: rare, so on one thread
+    // too.
+    sort(begin, end);
+    return sweep.split(begin, end, median, 1);
   }
 
   /* Stably into the scratch, the left side from left_at and the right from right_at, a store a
@@ -113,7 +117,6 @@ Bvh build_sah_hybrid(std::span<const Aabb> boxes, const BvhConfig& config) {
   HybridSplitter splitter{SweepSplitter(n)};
   for (Buffer<PrimRef>& order : splitter.sweep.orders) order = Buffer<PrimRef>(n);
   for (std::size_t i = 0; i < n; ++i) splitter.sweep.orders[0][i] = PrimRef(boxes[i], uint32_t(i));
-  splitter.sweep.allow_threads(n, config.threads);
   if (n < kSweepBelow) splitter.sort(0, uint32_t(n));
   return build_top_down(uint32_t(n), config, splitter);
 }

@@ -86,17 +86,20 @@ TEST(BvhBuilders, TheSameTreeOnAnyThreadCount) {
 // Equal boxes leave no centroid extent to bin or sort by: every builder must fall back to
 // median splits and still respect the leaf size and the depth bound.
 TEST(BvhBuilders, IdenticalBoxesStillSplit) {
-  const std::vector<Aabb> boxes(3000, Aabb{{0.5f, 0.5f, 0.5f}, {0.6f, 0.6f, 0.6f}});
-  for (const BvhBuilderInfo& b : bvh_builders())
-    for (const BvhConfig& config : test::test_configs())
-      test::expect_valid(b.build(boxes, config), boxes, config, std::string(b.name));
+  for (const std::size_t n : {3000, 20000}) {  // 20000: above where sah_hybrid bins a node
+    const std::vector<Aabb> boxes(n, Aabb{{0.5f, 0.5f, 0.5f}, {0.6f, 0.6f, 0.6f}});
+    for (const BvhBuilderInfo& b : bvh_builders())
+      for (const BvhConfig& config : test::test_configs())
+        test::expect_valid(b.build(boxes, config), boxes, config,
+                           std::string(b.name) + " " + std::to_string(n));
+  }
 }
 
 // Boxes in a long geometric progression drive SAH towards one primitive a level; the median
 // fallback below kMedianDepth must keep the tree within kBvhMaxDepth.
 TEST(BvhBuilders, DepthStaysBounded) {
   std::vector<Aabb> boxes;
-  for (int i = 0; i < 2000; ++i) {
+  for (int i = 0; i < 20000; ++i) {  // above where sah_hybrid bins a node
     const float x = std::ldexp(1.0f, -(i % 120));
     boxes.push_back({{x, 0, 0}, {x * 1.01f, 0.01f, 0.01f}});
   }

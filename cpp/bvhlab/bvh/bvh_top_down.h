@@ -1,6 +1,6 @@
 #pragma once
-// What the builders of bvh.h share: centroids, range boxes, and the top-down driver of the two
-// SAH builders.
+// What the builders of bvh.h share: centroids, range boxes, and the top-down driver of the SAH
+// builders.
 
 #include <algorithm>
 #include <span>

@@ -17,7 +17,8 @@ Buffer<PrimRef> sorted_by(std::span<const Aabb> boxes, int axis, Buffer<uint64_t
                           Buffer<uint64_t>& b, int threads);
 
 /* A run of references by centroid on `axis` (0 to 2), ties in the run's order, into `out` (as
-   long): a radix sort for the runs that fit in cache, made as a builder reaches them. */
+   long, apart from `run`): a radix sort of the run alone, for the runs a builder reaches one by
+   one, using 16 bytes a reference of keys while it runs. */
 void sort_refs(std::span<const PrimRef> run, int axis, std::span<PrimRef> out);
 
 }  // namespace bvhlab

@@ -12,25 +12,42 @@ float centroid2(const PrimRef& r, int axis) {
   return lane(r.centroid2(), axis + 1);
 }
 
-// Boxes on a coarse grid, so that many centroids are equal, with -0 and negative coordinates.
-std::vector<Aabb> grid_boxes(std::size_t n) {
+// Three kinds of box, by index: on a coarse grid, so that many centroids are equal, negative ones
+// too; points at -0 and +0 on every axis (equal keys); and centroids anywhere in [1, 2), whose
+// keys share their high byte, so that a radix pass is skipped, and differ in the low ones.
+std::vector<Aabb> mixed_boxes(std::size_t n) {
   std::mt19937 rng(7);
   std::uniform_int_distribution<int> cell(-20, 20);
+  std::uniform_real_distribution<float> unit(1.0f, 2.0f);
   std::vector<Aabb> boxes(n);
-  for (Aabb& b : boxes) {
-    const Vec3 c{cell(rng) * 0.5f, cell(rng) * 0.5f, cell(rng) == 0 ? -0.0f : cell(rng) * 0.5f};
-    b = {c - Vec3{0.25f, 0.25f, 0.25f}, c + Vec3{0.25f, 0.25f, 0.25f}};
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i % 3 == 0) {
+      const Vec3 c{cell(rng) * 0.5f, cell(rng) * 0.5f, cell(rng) * 0.5f};
+      boxes[i] = {c - Vec3{0.25f, 0.25f, 0.25f}, c + Vec3{0.25f, 0.25f, 0.25f}};
+    } else if (i % 3 == 1) {
+      const float z = (i / 3) % 2 == 0 ? -0.0f : 0.0f;
+      boxes[i] = {{z, z, z}, {z, z, z}};
+    } else {
+      const Vec3 c{unit(rng), unit(rng), unit(rng)};
+      boxes[i] = {c, c};
+    }
   }
   return boxes;
 }
 
-// Both sorts order by centroid, ties in their input's order, so from the boxes' order they agree
-// reference for reference; across a digit of every radix pass (2^16 boxes), on small runs, and on
-// none.
+// Both sorts order by centroid (-0 equal to +0), ties in their input's order, so from the boxes'
+// order they agree reference for reference: on 2^16 boxes, on small runs, on none, and on a run of
+// the [1, 2) kind alone, where the sort of a run skips its top pass.
 TEST(SortedRefs, BothSortsOrderByCentroidTiesInInputOrder) {
+  std::vector<std::vector<Aabb>> inputs;
   for (const std::size_t n :
-       {std::size_t{0}, std::size_t{1}, std::size_t{300}, std::size_t{1} << 16}) {
-    const std::vector<Aabb> boxes = grid_boxes(n);
+       {std::size_t{0}, std::size_t{1}, std::size_t{300}, std::size_t{1} << 16})
+    inputs.push_back(mixed_boxes(n));
+  std::vector<Aabb> unit;
+  for (std::size_t i = 2; i < inputs.back().size(); i += 3) unit.push_back(inputs.back()[i]);
+  inputs.push_back(unit);
+  for (const std::vector<Aabb>& boxes : inputs) {
+    const std::size_t n = boxes.size();
     std::vector<PrimRef> refs(n);
     for (std::size_t i = 0; i < n; ++i) refs[i] = PrimRef(boxes[i], uint32_t(i));
     Buffer<uint64_t> a(n), b(n);

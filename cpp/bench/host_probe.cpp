@@ -47,6 +47,7 @@ HostSample sample_host() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   s.involuntary_switches = usage.ru_nivcsw;
+  s.minor_faults = usage.ru_minflt;
   return s;
 }
 

@@ -1,18 +1,20 @@
 #pragma once
 // What the host did to one repetition: a calibration kernel's time right after it, and the
-// steal, idle and involuntary context switches during it. A shared VM's speed drifts from
-// minute to minute and /proc/stat need not show steal; a fixed kernel timed in the same process
-// does show a slowed host, so the analysis can reject the repetitions it disturbed.
+// steal, idle, involuntary context switches and minor page faults during it. A shared VM's speed
+// drifts from minute to minute and /proc/stat need not show steal; a fixed kernel timed in the same
+// process does show a slowed host, so the analysis can reject the repetitions it disturbed.
 
 #include <cstdint>
 #include <vector>
 
 namespace bvhlab::bench {
 
-/* Steal and idle time of the CPUs this process may run on, and its involuntary switches. */
+/* Steal and idle time of the CPUs this process may run on, its involuntary switches, and its
+   minor page faults (fresh pages the kernel maps and zeroes: in a VM a dear part of a build that
+   allocates, and one that depends on what the allocator kept from the benchmarks before). */
 struct HostSample {
   double steal_seconds = 0, idle_seconds = 0;
-  std::int64_t involuntary_switches = 0;
+  std::int64_t involuntary_switches = 0, minor_faults = 0;
 };
 HostSample sample_host();
 

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 #include <sched.h>
+#include <sys/mman.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -32,7 +34,20 @@ TEST(HostProbe, SamplesOnlyGrow) {
   EXPECT_GE(after.idle_seconds, before.idle_seconds);
   EXPECT_GE(after.steal_seconds, before.steal_seconds);
   EXPECT_GE(after.involuntary_switches, before.involuntary_switches);
+  EXPECT_GE(after.minor_faults, before.minor_faults);
   EXPECT_GE(before.idle_seconds, 0.0);
+}
+
+TEST(HostProbe, CountsTheFaultsOfFreshPages) {
+  const std::size_t page = std::size_t(sysconf(_SC_PAGESIZE)), pages = 64;
+  void* p = mmap(nullptr, pages * page, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  ASSERT_NE(p, MAP_FAILED);
+  madvise(p, pages * page, MADV_NOHUGEPAGE);  // a fault a page
+  const HostSample before = sample_host();
+  for (std::size_t i = 0; i < pages; ++i) static_cast<volatile char*>(p)[i * page] = 1;
+  const HostSample after = sample_host();
+  munmap(p, pages * page);
+  EXPECT_GE(after.minor_faults - before.minor_faults, std::int64_t(pages));
 }
 
 TEST(HostProbe, CalibrationTimesEachPartOfTheKernel) {

@@ -84,6 +84,7 @@ void record_host(benchmark::State& state, double started, const HostSample& befo
   state.counters["host_idle_s"] = after.idle_seconds - before.idle_seconds;
   state.counters["host_involuntary_switches"] =
       double(after.involuntary_switches - before.involuntary_switches);
+  state.counters["host_minor_faults"] = double(after.minor_faults - before.minor_faults);
 }
 
 }  // namespace

@@ -116,9 +116,9 @@ void time_bvh_build(benchmark::State& state, uint64_t n, const BvhBuilderInfo& b
   std::vector<Sphere> leaf_spheres(n);
   for (auto _ : state) {
     state.SetIterationTime(seconds_of([&] {
-      for (uint64_t i = 0; i < n; ++i) boxes[i] = bounds(scene.spheres[i]);
+      parallel_for(n, config.threads, [&](std::size_t i) { boxes[i] = bounds(scene.spheres[i]); });
       const Bvh bvh = builder.build(boxes, config);
-      gather_bvh_spheres(bvh.prim_ids, scene.spheres, leaf_spheres);
+      gather_bvh_spheres(bvh.prim_ids, scene.spheres, leaf_spheres, config.threads);
       benchmark::DoNotOptimize(bvh.nodes.data());
     }));
     benchmark::DoNotOptimize(leaf_spheres.data());

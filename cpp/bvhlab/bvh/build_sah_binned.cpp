@@ -27,11 +27,8 @@ struct BinnedSplitter {
     for (uint32_t i = begin; i < end; ++i) box.grow(refs[i].lo, refs[i].hi);
     return box.aabb();
   }
-  std::vector<uint32_t> prim_ids() const {
-    std::vector<uint32_t> ids(refs.size());
-    for (std::size_t i = 0; i < refs.size(); ++i) ids[i] = refs[i].id();
-    return ids;
-  }
+  Aabb bounds(int /*threads*/) const { return bounds(0, uint32_t(refs.size())); }
+  uint32_t id(std::size_t i) const { return refs[i].id(); }
 
   /* On one thread whatever `threads` says: only the subtrees are built on several. */
   Split split(uint32_t begin, uint32_t end, bool median, int /*threads*/) {

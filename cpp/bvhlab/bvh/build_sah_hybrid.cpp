@@ -33,8 +33,8 @@ constexpr uint32_t kBins = BvhConfig::kMaxBins;
 struct HybridSplitter {
   SweepSplitter sweep;
 
-  Aabb bounds(uint32_t begin, uint32_t end) const { return sweep.bounds(begin, end); }
-  std::vector<uint32_t> prim_ids() const { return sweep.prim_ids(); }
+  Aabb bounds(int threads) const { return sweep.bounds(threads); }
+  uint32_t id(std::size_t i) const { return sweep.id(i); }
 
   /* A binned node of at least SweepSplitter::kParallelSweep primitives on several threads is cut
      in two halves, a thread each: the halves' centroid boxes and bins are merged (mins, maxes and
@@ -116,7 +116,9 @@ Bvh build_sah_hybrid(std::span<const Aabb> boxes, const BvhConfig& config) {
   const std::size_t n = boxes.size();
   HybridSplitter splitter{SweepSplitter(n)};
   for (Buffer<PrimRef>& order : splitter.sweep.orders) order = Buffer<PrimRef>(n);
-  for (std::size_t i = 0; i < n; ++i) splitter.sweep.orders[0][i] = PrimRef(boxes[i], uint32_t(i));
+  parallel_for(n, config.threads, [&](std::size_t i) {
+    splitter.sweep.orders[0][i] = PrimRef(boxes[i], uint32_t(i));
+  });
   if (n < kSweepBelow) splitter.sort(0, uint32_t(n));
   return build_top_down(uint32_t(n), config, splitter);
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "bvhlab/geom/aabb.h"
+#include "bvhlab/util/buffer.h"
 
 namespace bvhlab {
 
@@ -26,7 +27,7 @@ static_assert(sizeof(BvhNode) == 32);
 
 /* nodes[0] is the root; every child has a higher index than its parent. */
 struct Bvh {
-  std::vector<BvhNode> nodes;
+  Buffer<BvhNode> nodes;  // huge pages: a build faults its nodes in 2 MiB at a time
   std::vector<uint32_t> prim_ids;
 
   std::size_t bytes() const {

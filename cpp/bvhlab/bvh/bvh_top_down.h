@@ -28,12 +28,12 @@ struct Split {
   Aabb left, right;
 };
 
-/* Top-down construction over the splitter's order of the primitives: `splitter.bounds(begin,
-   end)` is the box of order[begin, end) (asked for the root only), `splitter.split(begin, end,
-   median, threads)` reorders it so that [begin, mid) is the left child and returns the Split,
-   begin < mid < end (with `median` it must split at the object median, which bounds the depth by
-   kBvhMaxDepth; `threads` it may use, the same split on any count), and `splitter.prim_ids()` is
-   the final order. A node of at most max_leaf_size primitives is a leaf. Children are laid out
+/* Top-down construction over the splitter's order of the primitives: `splitter.bounds(threads)`
+   is the box of them all, `splitter.split(begin, end, median, threads)` reorders order[begin,
+   end) so that [begin, mid) is the left child and returns the Split, begin < mid < end (with
+   `median` it must split at the object median, which bounds the depth by kBvhMaxDepth; `threads`
+   it may use, the same split on any count), and `splitter.id(i)` is the primitive at position i
+   of the final order. A node of at most max_leaf_size primitives is a leaf. Children are laid out
    side by side in depth-first order, left subtree first. On config.threads threads the two
    subtrees of a node are built at once, down to where there is a thread each: the splitter must
    then split disjoint ranges concurrently, and the tree is the one thread's, node for node. */
@@ -52,57 +52,58 @@ struct Task {
    cost more to start than the subtree to build. */
 inline constexpr uint32_t kParallelGrain = 4096;
 
-/* The subtree of `root` in depth-first order, its root first, on `threads` threads. */
+/* Writes the subtree of `root` in depth-first order: its root at nodes[at], its descendants from
+   nodes[next] on, on `threads` threads; returns the end of what it wrote. A subtree of s
+   primitives has at most 2s - 1 nodes, so the two subtrees built at once each have room of their
+   own in the one array, the left's descendants first, and no thread allocates: at 10^6 on two
+   threads, builds whose threads faulted in fresh pages for their nodes took up to 1.9x as long.
+   The right's descendants are then moved down against the left's: the one thread's layout. */
 template <class Splitter>
-std::vector<BvhNode> subtree(const Task& root, const BvhConfig& config, Splitter& splitter,
-                             int threads) {
+uint32_t subtree(const Task& root, uint32_t at, uint32_t next, std::span<BvhNode> nodes,
+                 const BvhConfig& config, Splitter& splitter, int threads) {
   const uint32_t leaf_size = std::max(config.max_leaf_size, 1u);
   const uint32_t size = root.end - root.begin;
   if (threads > 1 && size > std::max(leaf_size, kParallelGrain)) {
     const Split s = splitter.split(root.begin, root.end, root.depth >= kMedianDepth, threads);
-    std::vector<BvhNode> left, right;
+    nodes[at] = {root.box, next, 0};
+    const uint32_t left = next, right = next + 1;
+    // After the left child's room: at most 2 (mid - begin) - 2 descendants from left + 2.
+    const uint32_t right_from = left + 2 * (s.mid - root.begin);
+    uint32_t left_end = 0, right_end = 0;
     run_both(
         [&] {
-          left =
-              subtree({root.begin, s.mid, root.depth + 1, s.left}, config, splitter, threads / 2);
+          left_end = subtree({root.begin, s.mid, root.depth + 1, s.left}, left, left + 2, nodes,
+                             config, splitter, threads / 2);
         },
         [&] {
-          right = subtree({s.mid, root.end, root.depth + 1, s.right}, config, splitter,
-                          threads - threads / 2);
+          right_end = subtree({s.mid, root.end, root.depth + 1, s.right}, right, right_from, nodes,
+                              config, splitter, threads - threads / 2);
         });
-    // One thread's layout: the root, its two children, then the left child's descendants and
-    // the right's, each in its own order. A child index of the left subtree moves by 2 (the root
-    // and the right child come first), one of the right subtree by the left's size + 1.
-    const auto moved = [](BvhNode node, uint32_t shift) {
-      if (!node.is_leaf()) node.first += shift;
+    // Every child index in the right subtree points at or after right_from, so each moves by
+    // the same amount; leaves index primitives and stay.
+    const uint32_t shift = right_from - left_end;
+    const auto moved = [shift](BvhNode node) {
+      if (!node.is_leaf()) node.first -= shift;
       return node;
     };
-    const uint32_t left_shift = 2, right_shift = uint32_t(left.size()) + 1;
-    std::vector<BvhNode> nodes{
-        {root.box, 1, 0}, moved(left[0], left_shift), moved(right[0], right_shift)};
-    nodes.reserve(1 + left.size() + right.size());
-    for (std::size_t i = 1; i < left.size(); ++i) nodes.push_back(moved(left[i], left_shift));
-    for (std::size_t i = 1; i < right.size(); ++i) nodes.push_back(moved(right[i], right_shift));
-    return nodes;
+    nodes[right] = moved(nodes[right]);
+    for (uint32_t i = right_from; i < right_end; ++i) nodes[i - shift] = moved(nodes[i]);
+    return right_end - shift;
   }
-  std::vector<BvhNode> nodes;
-  nodes.reserve(2 * std::size_t{size} - 1);  // at most; pages never touched cost nothing
-  nodes.push_back({});
-  std::vector<std::pair<uint32_t, Task>> tasks{{0, root}};
+  std::vector<std::pair<uint32_t, Task>> tasks{{at, root}};
   while (!tasks.empty()) {
-    const auto [at, t] = tasks.back();
+    const auto [node, t] = tasks.back();
     tasks.pop_back();
     const uint32_t count = t.end - t.begin;
-    nodes[at] = {t.box, t.begin, count};
+    nodes[node] = {t.box, t.begin, count};
     if (count <= leaf_size) continue;
     const Split s = splitter.split(t.begin, t.end, t.depth >= kMedianDepth, 1);
-    const uint32_t child = uint32_t(nodes.size());
-    nodes[at] = {t.box, child, 0};
-    nodes.resize(nodes.size() + 2);
-    tasks.push_back({child + 1, {s.mid, t.end, t.depth + 1, s.right}});
-    tasks.push_back({child, {t.begin, s.mid, t.depth + 1, s.left}});
+    nodes[node] = {t.box, next, 0};
+    tasks.push_back({next + 1, {s.mid, t.end, t.depth + 1, s.right}});
+    tasks.push_back({next, {t.begin, s.mid, t.depth + 1, s.left}});
+    next += 2;
   }
-  return nodes;
+  return next;
 }
 
 }  // namespace top_down_detail
@@ -111,9 +112,14 @@ template <class Splitter>
 Bvh build_top_down(uint32_t n, const BvhConfig& config, Splitter& splitter) {
   Bvh bvh;
   if (n == 0) return bvh;
-  bvh.nodes = top_down_detail::subtree({0, n, 0, splitter.bounds(0, n)}, config, splitter,
-                                       std::max(config.threads, 1));
-  bvh.prim_ids = splitter.prim_ids();
+  const int threads = std::max(config.threads, 1);
+  // Room for the most nodes n primitives can need; pages never touched cost nothing.
+  bvh.nodes.resize(2 * std::size_t{n} - 1);
+  const uint32_t end = top_down_detail::subtree({0, n, 0, splitter.bounds(threads)}, 0, 1,
+                                                bvh.nodes, config, splitter, threads);
+  bvh.nodes.resize(end);
+  bvh.prim_ids.resize(n);
+  parallel_for(n, threads, [&](std::size_t i) { bvh.prim_ids[i] = splitter.id(i); });
   return bvh;
 }
 

@@ -48,16 +48,21 @@ struct SweepSplitter {
     if (threads > 1 && n >= kParallelSweep) scratch[1] = Buffer<PrimRef>(n);
   }
 
-  Aabb bounds(uint32_t begin, uint32_t end) const {
-    Box4 box;
-    for (uint32_t i = begin; i < end; ++i) box.grow(orders[0][i]);
-    return box.aabb();
+  Aabb bounds(int threads) const {
+    return parallel_reduce<Box4>(
+               orders[0].size(), threads,
+               [&](std::size_t begin, std::size_t end) {
+                 Box4 box;
+                 for (std::size_t i = begin; i < end; ++i) box.grow(orders[0][i]);
+                 return box;
+               },
+               [](Box4 a, const Box4& b) {
+                 a.grow(b);
+                 return a;
+               })
+        .aabb();
   }
-  std::vector<uint32_t> prim_ids() const {
-    std::vector<uint32_t> ids(orders[0].size());
-    for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = orders[0][i].id();
-    return ids;
-  }
+  uint32_t id(std::size_t i) const { return orders[0][i].id(); }
 
   /* Each axis' box of order[from, to). */
   std::array<Box4, 3> boxes_of(uint32_t from, uint32_t to) const {

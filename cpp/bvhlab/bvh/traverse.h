@@ -15,6 +15,7 @@
 #include "bvhlab/geom/sphere.h"
 #include "bvhlab/homework/traverse.h"
 #include "bvhlab/trace/batch_fn.h"
+#include "bvhlab/util/parallel.h"
 
 namespace bvhlab {
 
@@ -26,10 +27,10 @@ struct BvhView {
   std::span<const Sphere> leaf_spheres;
 };
 
-/* The spheres in prim_ids order, into `out` (one per primitive). */
+/* The spheres in prim_ids order, into `out` (one per primitive), on `threads` threads. */
 inline void gather_bvh_spheres(std::span<const uint32_t> prim_ids, std::span<const Sphere> spheres,
-                               std::span<Sphere> out) {
-  for (std::size_t i = 0; i < prim_ids.size(); ++i) out[i] = spheres[prim_ids[i]];
+                               std::span<Sphere> out, int threads = 1) {
+  parallel_for(prim_ids.size(), threads, [&](std::size_t i) { out[i] = spheres[prim_ids[i]]; });
 }
 inline std::vector<Sphere> bvh_leaf_spheres(std::span<const uint32_t> prim_ids,
                                             std::span<const Sphere> spheres) {

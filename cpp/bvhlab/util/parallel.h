@@ -40,14 +40,32 @@ void for_each_chunk(std::size_t n, std::size_t chunks, Fn&& fn) {
   run(0);
 }
 
+/* The chunks of a loop of n items on `threads` threads: a thread a chunk, none of fewer than
+   4096 items, whose thread would cost more to start than they take. */
+inline std::size_t chunks_for(std::size_t n, int threads) {
+  return std::clamp<std::size_t>(std::size_t(std::max(threads, 1)), 1,
+                                 std::max<std::size_t>(n / 4096, 1));
+}
+
 /* Calls fn(i) for i in [0, n), in `threads` contiguous chunks run concurrently. */
 template <class Fn>
 void parallel_for(std::size_t n, int threads, Fn&& fn) {
-  const std::size_t chunks = std::clamp<std::size_t>(std::size_t(std::max(threads, 1)), 1,
-                                                     std::max<std::size_t>(n / 4096, 1));
-  for_each_chunk(n, chunks, [&](std::size_t begin, std::size_t end, std::size_t) {
+  for_each_chunk(n, chunks_for(n, threads), [&](std::size_t begin, std::size_t end, std::size_t) {
     for (std::size_t i = begin; i < end; ++i) fn(i);
   });
+}
+
+/* part(begin, end) of `threads` contiguous chunks of [0, n) at once, then merge(a, b) of the
+   parts in chunk order from the first: for an associative merge, the one-thread value. */
+template <class T, class Part, class Merge>
+T parallel_reduce(std::size_t n, int threads, Part&& part, Merge&& merge) {
+  std::vector<T> parts(chunks_for(n, threads));
+  for_each_chunk(n, parts.size(), [&](std::size_t begin, std::size_t end, std::size_t chunk) {
+    parts[chunk] = part(begin, end);
+  });
+  T all = parts[0];
+  for (std::size_t c = 1; c < parts.size(); ++c) all = merge(all, parts[c]);
+  return all;
 }
 
 /* Calls fn(i) for i in [0, n) on `threads` threads, each taking the next i when it is done with

@@ -10,8 +10,9 @@
 namespace bvhlab::bench {
 
 /* Steal and idle time of the CPUs this process may run on, its involuntary switches, and its
-   minor page faults (fresh pages the kernel maps and zeroes: in a VM a dear part of a build that
-   allocates, and one that depends on what the allocator kept from the benchmarks before). */
+   minor page faults (mostly fresh pages the kernel maps and zeroes: in a VM a dear part of a
+   build that allocates, and one that depends on what the allocator kept from the benchmarks
+   before). A repetition's are those of all its iterations and of its untimed setup. */
 struct HostSample {
   double steal_seconds = 0, idle_seconds = 0;
   std::int64_t involuntary_switches = 0, minor_faults = 0;

@@ -26,8 +26,8 @@ void time_build(benchmark::State& state, uint64_t n, const BuilderInfo& builder,
                 const BuildConfig& config, BuildMode mode, std::string_view family = "uniform");
 
 /* Times an explicit BVH's preprocessing, warm: the spheres' boxes, the build and the gather of
-   the spheres into leaf order; the box and sphere buffers are reused, the builder's own
-   allocations (its Bvh and scratch) are timed. */
+   the spheres into leaf order, on config.threads threads; the box and sphere buffers are reused,
+   the builder's own allocations (its Bvh and scratch) are timed. */
 void time_bvh_build(benchmark::State& state, uint64_t n, const BvhBuilderInfo& builder,
                     const BvhConfig& config, std::string_view family = "uniform");
 

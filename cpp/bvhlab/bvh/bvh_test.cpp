@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <string>
 #include <utility>
@@ -51,6 +52,17 @@ TEST(BvhBuilders, SameInputSameTree) {
   }
 }
 
+/* Thin boxes at x = 2^-k, k = 0 to 119 over and over: centroids spread over 36 orders of
+   magnitude, where a split may cut off a handful (a leaf beside a large sibling). */
+std::vector<Aabb> geometric_boxes(int n) {
+  std::vector<Aabb> boxes;
+  for (int i = 0; i < n; ++i) {
+    const float x = std::ldexp(1.0f, -(i % 120));
+    boxes.push_back({{x, 0, 0}, {x * 1.01f, 0.01f, 0.01f}});
+  }
+  return boxes;
+}
+
 // A node's two subtrees built on other threads are laid out as one thread lays them out: the SAH
 // builders (the others ignore the count), small trees whose parallel part ends in leaves, trees
 // split below the parallel grain too, and trees whose sorts and top sweeps are cut between
@@ -64,6 +76,7 @@ TEST(BvhBuilders, TheSameTreeOnAnyThreadCount) {
                           test::sphere_boxes(make_scene(family, n).spheres));
   inputs.emplace_back("equal boxes",
                       std::vector<Aabb>(40000, Aabb{{0.5f, 0.5f, 0.5f}, {0.6f, 0.6f, 0.6f}}));
+  inputs.emplace_back("geometric progression", geometric_boxes(40000));
   for (const auto& [input, boxes] : inputs)
     for (const char* name : {"sah_binned", "sah_sweep", "sah_hybrid"})
       for (BvhConfig config : test::test_configs()) {
@@ -98,11 +111,7 @@ TEST(BvhBuilders, IdenticalBoxesStillSplit) {
 // Boxes in a long geometric progression drive SAH towards one primitive a level; the median
 // fallback below kMedianDepth must keep the tree within kBvhMaxDepth.
 TEST(BvhBuilders, DepthStaysBounded) {
-  std::vector<Aabb> boxes;
-  for (int i = 0; i < 20000; ++i) {  // above where sah_hybrid bins a node
-    const float x = std::ldexp(1.0f, -(i % 120));
-    boxes.push_back({{x, 0, 0}, {x * 1.01f, 0.01f, 0.01f}});
-  }
+  const std::vector<Aabb> boxes = geometric_boxes(20000);  // above where sah_hybrid bins a node
   for (const BvhBuilderInfo& b : bvh_builders())
     test::expect_valid(b.build(boxes, {}), boxes, {}, std::string(b.name));
 }

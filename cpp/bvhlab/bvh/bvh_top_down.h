@@ -53,9 +53,9 @@ struct Task {
 inline constexpr uint32_t kParallelGrain = 4096;
 
 /* Writes the subtree of `root` in depth-first order: its root at nodes[at], its descendants from
-   nodes[next] on, on `threads` threads; returns the end of what it wrote. A subtree of s
+   nodes[next] on, on `threads` threads; returns one past its last descendant. A subtree of s
    primitives has at most 2s - 1 nodes, so the two subtrees built at once each have room of their
-   own in the one array, the left's descendants first, and no thread allocates: at 10^6 on two
+   own in the one array, the left's descendants first, and no thread allocates nodes: at 10^6 on two
    threads, builds whose threads faulted in fresh pages for their nodes took up to 1.9x as long.
    The right's descendants are then moved down against the left's: the one thread's layout. */
 template <class Splitter>
@@ -92,13 +92,13 @@ uint32_t subtree(const Task& root, uint32_t at, uint32_t next, std::span<BvhNode
   }
   std::vector<std::pair<uint32_t, Task>> tasks{{at, root}};
   while (!tasks.empty()) {
-    const auto [node, t] = tasks.back();
+    const auto [place, t] = tasks.back();
     tasks.pop_back();
     const uint32_t count = t.end - t.begin;
-    nodes[node] = {t.box, t.begin, count};
+    nodes[place] = {t.box, t.begin, count};
     if (count <= leaf_size) continue;
     const Split s = splitter.split(t.begin, t.end, t.depth >= kMedianDepth, 1);
-    nodes[node] = {t.box, next, 0};
+    nodes[place] = {t.box, next, 0};
     tasks.push_back({next + 1, {s.mid, t.end, t.depth + 1, s.right}});
     tasks.push_back({next, {t.begin, s.mid, t.depth + 1, s.left}});
     next += 2;
@@ -113,7 +113,9 @@ Bvh build_top_down(uint32_t n, const BvhConfig& config, Splitter& splitter) {
   Bvh bvh;
   if (n == 0) return bvh;
   const int threads = std::max(config.threads, 1);
-  // Room for the most nodes n primitives can need; pages never touched cost nothing.
+  // Room for the most nodes n primitives can need; pages never touched cost nothing. On several
+  // threads the pages where a right subtree was first written stay resident after it moved down:
+  // about 8 MiB at 10^6, within the two nodes a primitive that the memory estimates allow.
   bvh.nodes.resize(2 * std::size_t{n} - 1);
   const uint32_t end = top_down_detail::subtree({0, n, 0, splitter.bounds(threads)}, 0, 1,
                                                 bvh.nodes, config, splitter, threads);

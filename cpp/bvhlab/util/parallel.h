@@ -55,8 +55,9 @@ void parallel_for(std::size_t n, int threads, Fn&& fn) {
   });
 }
 
-/* part(begin, end) of `threads` contiguous chunks of [0, n) at once, then merge(a, b) of the
-   parts in chunk order from the first: for an associative merge, the one-thread value. */
+/* part(begin, end) of the chunks_for(n, threads) contiguous chunks of [0, n) at once (one,
+   part(0, 0), when n is 0), then merge(a, b) of the parts in chunk order from the first: the
+   one-thread value part(0, n) when merge(part(a, b), part(b, c)) is part(a, c). */
 template <class T, class Part, class Merge>
 T parallel_reduce(std::size_t n, int threads, Part&& part, Merge&& merge) {
   std::vector<T> parts(chunks_for(n, threads));

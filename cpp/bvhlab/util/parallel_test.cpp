@@ -33,6 +33,7 @@ TEST(Parallel, ReduceMergesThePartsInOrder) {
   };
   for (int threads = 1; threads <= 8; ++threads)
     EXPECT_EQ(parallel_reduce<std::string>(n, threads, part, merge), "0-40000;") << threads;
+  EXPECT_EQ(parallel_reduce<std::string>(0, 4, part, merge), "0-0;");
 }
 
 TEST(Parallel, ForVisitsEveryItemOnce) {

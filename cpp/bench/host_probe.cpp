@@ -48,6 +48,8 @@ HostSample sample_host() {
   getrusage(RUSAGE_SELF, &usage);
   s.involuntary_switches = usage.ru_nivcsw;
   s.minor_faults = usage.ru_minflt;
+  std::ifstream reported("/sys/module/page_reporting/parameters/reported_kib");
+  if (std::int64_t kib = 0; reported >> kib) s.reported_kib = kib;
   return s;
 }
 

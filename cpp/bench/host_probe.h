@@ -12,10 +12,13 @@ namespace bvhlab::bench {
 /* Steal and idle time of the CPUs this process may run on, its involuntary switches, and its
    minor page faults (mostly fresh pages the kernel maps and zeroes: in a VM a dear part of a
    build that allocates, and one that depends on what the allocator kept from the benchmarks
-   before). A repetition's are those of all its iterations and of its untimed setup. */
+   before). A repetition's are those of all its iterations and of its untimed setup. And the
+   KiB of free memory the kernel has reported to the hypervisor (free page reporting), -1 where
+   it reports none: the host takes such pages back, and backs them anew when they are next
+   touched, maybe with small pages, which slow a memory-bound build on huge pages. */
 struct HostSample {
   double steal_seconds = 0, idle_seconds = 0;
-  std::int64_t involuntary_switches = 0, minor_faults = 0;
+  std::int64_t involuntary_switches = 0, minor_faults = 0, reported_kib = -1;
 };
 HostSample sample_host();
 

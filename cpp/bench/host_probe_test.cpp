@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <thread>
 
 namespace bvhlab::bench {
@@ -35,6 +36,7 @@ TEST(HostProbe, SamplesOnlyGrow) {
   EXPECT_GE(after.steal_seconds, before.steal_seconds);
   EXPECT_GE(after.involuntary_switches, before.involuntary_switches);
   EXPECT_GE(after.minor_faults, before.minor_faults);
+  EXPECT_GE(after.reported_kib, before.reported_kib);
   EXPECT_GE(before.idle_seconds, 0.0);
 }
 
@@ -48,6 +50,16 @@ TEST(HostProbe, CountsTheFaultsOfFreshPages) {
   const HostSample after = sample_host();
   munmap(p, pages * page);
   EXPECT_GE(after.minor_faults - before.minor_faults, std::int64_t(pages));
+}
+
+TEST(HostProbe, ReportedMemoryIsReadWhereTheKernelReportsIt) {
+  const bool reports = std::ifstream("/sys/module/page_reporting/parameters/reported_kib").good();
+  const HostSample s = sample_host();
+  if (reports) {
+    EXPECT_GE(s.reported_kib, 0);
+  } else {
+    EXPECT_EQ(s.reported_kib, -1);
+  }
 }
 
 TEST(HostProbe, CalibrationTimesEachPartOfTheKernel) {

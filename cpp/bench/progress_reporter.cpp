@@ -85,6 +85,8 @@ void record_host(benchmark::State& state, double started, const HostSample& befo
   state.counters["host_involuntary_switches"] =
       double(after.involuntary_switches - before.involuntary_switches);
   state.counters["host_minor_faults"] = double(after.minor_faults - before.minor_faults);
+  if (before.reported_kib >= 0 && after.reported_kib >= 0)
+    state.counters["host_reported_kib"] = double(after.reported_kib - before.reported_kib);
 }
 
 }  // namespace

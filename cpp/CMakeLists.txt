@@ -29,6 +29,7 @@ add_library(bvhlab STATIC
   bvhlab/trace/diffuse.cpp
   bvhlab/trace/sorted.cpp
   bvhlab/trace/frame_diff.cpp
+  bvhlab/util/page_pool.cpp
 )
 target_include_directories(bvhlab PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

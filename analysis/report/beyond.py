@@ -42,7 +42,11 @@ def embree(inp: Inputs, claims: dict[str, Claim], part: Part) -> list[str]:
             "medium-quality build, traces to its fastest mode at that N (single rays "
             "`rtcIntersect1` or 16-ray packets `rtcIntersect16`). Image agreement: the share of "
             "pixels where Embree hits the same sphere at a t within 1e-4 of bvhlab's (relative), "
-            "or misses too." + with_modern, "",
+            "or misses too." + with_modern + " bvhlab's builders take their large buffers from "
+            "a pool that keeps freed pages for the next build (`cpp/bvhlab/util/page_pool.h`): "
+            "repeated builds then meet memory as Embree's do, whose allocator's pages are mostly "
+            "kept between builds too (each repetition records its `host_minor_faults`, and the "
+            "MiB of fresh pages the pool mapped, `host_fresh_pages_mib`).", "",
             *_show(part, table_embree, fig_embree, t, "bvhlab against Embree"), "",
             "**Speed goals against Embree**:", "",
             goals.checklist(table_embree.goals_of(t))]

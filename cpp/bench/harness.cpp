@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "bvhlab/util/page_pool.h"
 #include "context.h"
 #include "host_probe.h"
 #include "progress_reporter.h"
@@ -40,6 +41,8 @@ int run_experiment(int argc, char** argv, std::string_view experiment, RegisterF
   add_context(name);
   std::fprintf(stderr, "%s: verifying every variant before timing\n", name.c_str());
   register_all(args);
+  // Builders timed in turn share their kept pages rather than each mapping fresh ones.
+  keep_pages_past_a_miss(kPoolKeepsAtMost);
   run_calibration();  // its rings made and paged in before the first repetition's probe
   ProgressReporter reporter(repetitions);
   benchmark::RunSpecifiedBenchmarks(&reporter);

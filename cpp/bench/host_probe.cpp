@@ -14,6 +14,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "bvhlab/util/page_pool.h"
+
 namespace bvhlab::bench {
 
 std::vector<int> allowed_cpus() {
@@ -50,6 +52,7 @@ HostSample sample_host() {
   s.minor_faults = usage.ru_minflt;
   std::ifstream reported("/sys/module/page_reporting/parameters/reported_kib");
   if (std::int64_t kib = 0; reported >> kib) s.reported_kib = kib;
+  s.pool_mapped_bytes = mapped_page_bytes();
   return s;
 }
 

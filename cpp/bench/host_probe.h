@@ -4,6 +4,7 @@
 // drifts from minute to minute and /proc/stat need not show steal; a fixed kernel timed in the same
 // process does show a slowed host, so the analysis can reject the repetitions it disturbed.
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -15,10 +16,13 @@ namespace bvhlab::bench {
    before). A repetition's are those of all its iterations and of its untimed setup. And the
    KiB of free memory the kernel has reported to the hypervisor (free page reporting), -1 where
    it reports none: the host takes such pages back, and backs them anew when they are next
-   touched, maybe with small pages, which slow a memory-bound build on huge pages. */
+   touched, maybe with small pages, which slow a memory-bound build on huge pages. And the
+   bytes the page pool (bvhlab/util/page_pool.h) has mapped afresh: a build that kept no pages
+   from the builds before it pays for fresh ones. */
 struct HostSample {
   double steal_seconds = 0, idle_seconds = 0;
   std::int64_t involuntary_switches = 0, minor_faults = 0, reported_kib = -1;
+  std::size_t pool_mapped_bytes = 0;
 };
 HostSample sample_host();
 

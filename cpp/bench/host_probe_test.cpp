@@ -10,6 +10,9 @@
 #include <fstream>
 #include <thread>
 
+#include "bvhlab/util/buffer.h"
+#include "bvhlab/util/page_pool.h"
+
 namespace bvhlab::bench {
 namespace {
 
@@ -50,6 +53,17 @@ TEST(HostProbe, CountsTheFaultsOfFreshPages) {
   const HostSample after = sample_host();
   munmap(p, pages * page);
   EXPECT_GE(after.minor_faults - before.minor_faults, std::int64_t(pages));
+}
+
+TEST(HostProbe, CountsTheBytesThePagePoolMapsAfresh) {
+  release_kept_pages();
+  const HostSample before = sample_host();
+  { const Buffer<float> floats(std::size_t{3} << 20); }  // 12 MiB, kept when freed
+  const HostSample between = sample_host();
+  { const Buffer<float> again(std::size_t{3} << 20); }
+  const HostSample after = sample_host();
+  EXPECT_EQ(between.pool_mapped_bytes - before.pool_mapped_bytes, std::size_t{12} << 20);
+  EXPECT_EQ(after.pool_mapped_bytes, between.pool_mapped_bytes);
 }
 
 TEST(HostProbe, ReportedMemoryIsReadWhereTheKernelReportsIt) {

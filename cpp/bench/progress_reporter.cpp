@@ -87,6 +87,8 @@ void record_host(benchmark::State& state, double started, const HostSample& befo
   state.counters["host_minor_faults"] = double(after.minor_faults - before.minor_faults);
   if (before.reported_kib >= 0 && after.reported_kib >= 0)
     state.counters["host_reported_kib"] = double(after.reported_kib - before.reported_kib);
+  state.counters["host_fresh_pages_mib"] =
+      double(after.pool_mapped_bytes - before.pool_mapped_bytes) / double(1 << 20);
 }
 
 }  // namespace

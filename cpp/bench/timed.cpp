@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "args.h"
+#include "bvhlab/util/page_pool.h"
 #include "bvhlab/util/parallel.h"
 #include "harness.h"
 
@@ -31,11 +32,13 @@ void preprocess(const Scene& scene, const BuilderInfo& builder, const BuildConfi
 }
 
 /* Seconds of `batch` cold builds, each into fresh buffers, read by one clock span; the buffers
-   are made empty before it and freed after it, untimed. */
+   are made empty before it and freed after it, untimed, and the page pool's kept pages unmapped
+   before it, so that the buffers' pages come fresh from the kernel. */
 template <template <class> class Buf>
 double cold_builds(const Scene& scene, const BuilderInfo& builder, const BuildConfig& config,
                    std::size_t batch) {
   const std::size_t n = scene.spheres.size();
+  release_kept_pages();
   std::vector<Buf<Node>> slots(batch);
   std::vector<Buf<Sphere>> leaf_spheres(batch);
   const double seconds = seconds_of([&] {

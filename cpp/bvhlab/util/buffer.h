@@ -1,15 +1,15 @@
 #pragma once
 // Buffer<T>: a vector for the large arrays (spheres, nodes). Its elements are default-initialised,
-// so the first write, not the allocation, touches each page, and its memory is offered to the
-// kernel for transparent huge pages, which cut first-touch page faults 512-fold.
+// so the first write, not the allocation, touches each page. Arrays of 2 MiB or more take their
+// pages from the page pool (page_pool.h), which offers them to the kernel for transparent huge
+// pages (first-touch faults cut 512-fold) and keeps them when the array is freed.
 // SmallPageBuffer<T> is the same with ordinary 4 KiB pages, to measure what huge pages save.
 
-#include <sys/mman.h>
-
 #include <cstddef>
-#include <cstdlib>
 #include <new>
 #include <vector>
+
+#include "bvhlab/util/page_pool.h"
 
 namespace bvhlab {
 
@@ -29,17 +29,13 @@ struct PageAllocator {
   T* allocate(std::size_t n) {
     const std::size_t bytes = n * sizeof(T);
     if (bytes < kHugePage) return static_cast<T*>(::operator new(bytes));
-    const std::size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
-    void* p = std::aligned_alloc(kHugePage, rounded);
-    if (p == nullptr) throw std::bad_alloc();
-    madvise(p, rounded, HugePages ? MADV_HUGEPAGE : MADV_NOHUGEPAGE);
-    return static_cast<T*>(p);
+    return static_cast<T*>(take_pages(bytes, HugePages));
   }
   void deallocate(T* p, std::size_t n) {
     if (n * sizeof(T) < kHugePage) {
       ::operator delete(p);
     } else {
-      std::free(p);
+      give_pages(p);
     }
   }
   /* Default-initialise: no zeroing pass that would fault every page in before its real use. */

@@ -31,6 +31,9 @@ struct PrimRef {
                        _mm_castsi128_ps(_mm_cvtsi32_si128(int(id | kTag))))),
         hi(_mm_setr_ps(0, b.hi.x, b.hi.y, b.hi.z)) {}
   uint32_t id() const { return uint32_t(_mm_cvtsi128_si32(_mm_castps_si128(lo))) & (kTag - 1); }
+  void set_id(uint32_t id) {
+    lo = _mm_move_ss(lo, _mm_castsi128_ps(_mm_cvtsi32_si128(int(id | kTag))));
+  }
   /* Twice the centroid, lane 0 cleared. */
   __m128 centroid2() const {
     return _mm_and_ps(_mm_add_ps(lo, hi), _mm_castsi128_ps(_mm_setr_epi32(0, -1, -1, -1)));

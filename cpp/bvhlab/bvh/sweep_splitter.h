@@ -34,7 +34,7 @@ struct SweepSplitter {
 
   std::array<Buffer<PrimRef>, 3> orders;    // orders[0] is the build's order
   std::array<Buffer<float>, 3> right_cost;  // A_R n_R per axis for a split before position i
-  Buffer<uint8_t> on_left;                  // by primitive
+  Buffer<uint8_t> on_left;                  // by a reference's id()
   std::array<Buffer<PrimRef>, 2> scratch;   // the second only for allow_threads
 
   /* The buffers of n primitives but the orders and the second scratch, which the builder fills

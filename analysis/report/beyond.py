@@ -42,11 +42,10 @@ def embree(inp: Inputs, claims: dict[str, Claim], part: Part) -> list[str]:
             "medium-quality build, traces to its fastest mode at that N (single rays "
             "`rtcIntersect1` or 16-ray packets `rtcIntersect16`). Image agreement: the share of "
             "pixels where Embree hits the same sphere at a t within 1e-4 of bvhlab's (relative), "
-            "or misses too." + with_modern + " bvhlab's builders take their large buffers from "
-            "a pool that keeps freed pages for the next build (`cpp/bvhlab/util/page_pool.h`): "
-            "repeated builds then meet memory as Embree's do, whose allocator's pages are mostly "
-            "kept between builds too (each repetition records its `host_minor_faults`, and the "
-            "MiB of fresh pages the pool mapped, `host_fresh_pages_mib`).", "",
+            "or misses too." + with_modern + " In the benchmarks bvhlab's builders take their "
+            "large buffers from a pool that keeps freed pages for the next build "
+            "(`cpp/bvhlab/util/page_pool.h`), and Embree's builds reuse memory too: "
+            + (table_embree.build_memory(inp.ours.frame("embree")) or "no fault counts") + ".", "",
             *_show(part, table_embree, fig_embree, t, "bvhlab against Embree"), "",
             "**Speed goals against Embree**:", "",
             goals.checklist(table_embree.goals_of(t))]

@@ -188,3 +188,23 @@ def _quality_goal(t: pd.DataFrame, rows: pd.DataFrame, note: str) -> goals.Goal:
     if sah > embree_sah:
         return goals.Goal(g.text, goals.MISSED, g.value, g.lo, g.hi, g.note)
     return g
+
+
+def build_memory(embree: pd.DataFrame | None) -> str:
+    """Each builder's median page faults and MiB of fresh pool pages a build repetition at the
+    largest N built: whether its builds met memory kept from the builds before or fresh pages."""
+    if embree is None:
+        return ""
+    builds = _sel(embree, "BM_Build")
+    if builds.empty or "host_minor_faults" not in builds.columns:
+        return ""
+    n = int(builds["n"].max())
+    at_n = builds[builds["n"] == n]
+    fresh = "host_fresh_pages_mib" in at_n.columns
+    parts = []
+    for builder, g in sorted(at_n.groupby("builder")):
+        text = f"{builder} {g['host_minor_faults'].median():.0f}"
+        if fresh and not builder.startswith("embree"):
+            text += f" ({g['host_fresh_pages_mib'].median():.0f} MiB fresh)"
+        parts.append(text)
+    return f"median page faults a build repetition at N = {fmt.count(n)}: " + ", ".join(parts)

@@ -76,7 +76,8 @@ void add_context(std::string_view experiment) {
   benchmark::AddCustomContext("build_type", BVHLAB_BUILD_TYPE);
   benchmark::AddCustomContext("cxx_flags", compiler_flags());
   benchmark::AddCustomContext("cpu_model", cpu_model());
-  benchmark::AddCustomContext("page_pool_keeps_mib", std::to_string(kPoolKeepsAtMost >> 20));
+  benchmark::AddCustomContext("page_pool_keeps_mib",
+                              std::to_string(freed_pages_kept_limit() >> 20));
   benchmark::AddCustomContext("scene", "uniform: N spheres, centres splitmix64 in [0,1)^3");
   benchmark::AddCustomContext("radius_rule", "r = 0.25 / cbrt(N)");
   benchmark::AddCustomContext("seed", std::to_string(kDefaultSeed));

@@ -38,11 +38,11 @@ int run_experiment(int argc, char** argv, std::string_view experiment, RegisterF
   const std::size_t repetitions = repetitions_flag(argc, argv);
   ExperimentArgs args(argc, argv);
   const std::string name = experiment_name(experiment);
+  // Builders timed in turn share their kept pages rather than each mapping fresh ones.
+  keep_freed_pages(kPoolKeepsAtMost);
   add_context(name);
   std::fprintf(stderr, "%s: verifying every variant before timing\n", name.c_str());
   register_all(args);
-  // Builders timed in turn share their kept pages rather than each mapping fresh ones.
-  keep_pages_past_a_miss(kPoolKeepsAtMost);
   run_calibration();  // its rings made and paged in before the first repetition's probe
   ProgressReporter reporter(repetitions);
   benchmark::RunSpecifiedBenchmarks(&reporter);

@@ -57,6 +57,7 @@ TEST(HostProbe, CountsTheFaultsOfFreshPages) {
 
 TEST(HostProbe, CountsTheBytesThePagePoolMapsAfresh) {
   release_kept_pages();
+  keep_freed_pages(kPoolKeepsAtMost);
   const HostSample before = sample_host();
   { const Buffer<float> floats(std::size_t{3} << 20); }  // 12 MiB, kept when freed
   const HostSample between = sample_host();
@@ -64,6 +65,7 @@ TEST(HostProbe, CountsTheBytesThePagePoolMapsAfresh) {
   const HostSample after = sample_host();
   EXPECT_EQ(between.pool_mapped_bytes - before.pool_mapped_bytes, std::size_t{12} << 20);
   EXPECT_EQ(after.pool_mapped_bytes, between.pool_mapped_bytes);
+  keep_freed_pages(0);
 }
 
 TEST(HostProbe, ReportedMemoryIsReadWhereTheKernelReportsIt) {

@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "args.h"
-#include "bvhlab/util/page_pool.h"
 #include "bvhlab/util/parallel.h"
 #include "harness.h"
 
@@ -32,13 +31,11 @@ void preprocess(const Scene& scene, const BuilderInfo& builder, const BuildConfi
 }
 
 /* Seconds of `batch` cold builds, each into fresh buffers, read by one clock span; the buffers
-   are made empty before it and freed after it, untimed, and the page pool's kept pages unmapped
-   before it, so that the buffers' pages come fresh from the kernel. */
+   are made empty before it and freed after it, untimed. */
 template <template <class> class Buf>
 double cold_builds(const Scene& scene, const BuilderInfo& builder, const BuildConfig& config,
                    std::size_t batch) {
   const std::size_t n = scene.spheres.size();
-  release_kept_pages();
   std::vector<Buf<Node>> slots(batch);
   std::vector<Buf<Sphere>> leaf_spheres(batch);
   const double seconds = seconds_of([&] {
@@ -73,7 +70,7 @@ double builds(const Scene& scene, const BuilderInfo& builder, const BuildConfig&
               std::size_t batch) {
   switch (mode) {
     case BuildMode::cold:
-      return cold_builds<Buffer>(scene, builder, config, batch);
+      return cold_builds<FreshBuffer>(scene, builder, config, batch);
     case BuildMode::cold4k:
       return cold_builds<SmallPageBuffer>(scene, builder, config, batch);
     case BuildMode::warm:

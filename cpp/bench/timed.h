@@ -21,18 +21,21 @@ inline constexpr std::string_view kBuildModes[] = {"cold", "cold4k", "warm"};
 BuildMode build_mode_named(std::string_view name);
 
 /* Times the preprocessing: the spheres' boxes into the slots, the build, and the gather of the
-   spheres into leaf order, on config.threads threads. The scene is made beforehand, untimed. */
+   spheres into leaf order, on config.threads threads. The scene is made beforehand, untimed.
+   Cold builds take fresh pages from the kernel each time (FreshBuffer, SmallPageBuffer). */
 void time_build(benchmark::State& state, uint64_t n, const BuilderInfo& builder,
                 const BuildConfig& config, BuildMode mode, std::string_view family = "uniform");
 
 /* Times an explicit BVH's preprocessing, warm: the spheres' boxes, the build and the gather of
    the spheres into leaf order, on config.threads threads; the box and sphere buffers are reused,
-   the builder's own allocations (its Bvh and scratch) are timed. */
+   the builder's own allocations (its Bvh and scratch) are timed, on the pages the page pool
+   kept from the builds before (the first maps fresh ones). */
 void time_bvh_build(benchmark::State& state, uint64_t n, const BvhBuilderInfo& builder,
                     const BvhConfig& config, std::string_view family = "uniform");
 
 /* Times the P-k-d tree's build from the spheres, as make_pkd_tree makes it: the nodes from the
-   spheres, the build, and the radii where they differ, into fresh buffers each time. */
+   spheres, the build, and the radii where they differ, into new buffers each time, on the pages
+   the page pool kept from the builds before. */
 void time_pkd_build(benchmark::State& state, uint64_t n, const PkdBuilderInfo& builder,
                     std::string_view family = "uniform", int threads = 1);
 

@@ -26,6 +26,8 @@ namespace {
    (Embree's model) of 118.13, 118.05 and 118.04; the exact sweep's is 118.01. */
 constexpr uint32_t kSweepBelow = 1 << 12;
 constexpr uint32_t kBins = BvhConfig::kMaxBins;
+// Every leaf is then swept, so its references were renamed (HybridSplitter::id).
+static_assert(BvhConfig::kMaxLeafSize < kSweepBelow);
 
 /* Every run below kSweepBelow that reaches split() has its three orders sorted, and every larger
    one has its primitives in orders[0] or in the scratch, as in_scratch[begin] says: a binned
@@ -37,7 +39,7 @@ constexpr uint32_t kBins = BvhConfig::kMaxBins;
    102 in a probe). Only sorted runs are swept, so no two threads mark the same name. */
 struct HybridSplitter {
   SweepSplitter sweep;
-  Buffer<uint8_t> in_scratch;  // by a binned node's first position
+  Buffer<uint8_t> in_scratch;  // by a large node's first position
   Buffer<uint32_t> original;   // a sorted reference's index, by its name
 
   Aabb bounds(int threads) const { return sweep.bounds(threads); }
@@ -96,8 +98,8 @@ struct HybridSplitter {
   /* The object median on the axis where the centroids extend furthest (the lower axis on a tie),
      ties broken by index: where the depth bound asks for it, or where no axis has extent. Rare,
      so on one thread; the children stay where the node was. */
-  Split median_split(uint32_t begin, uint32_t end, bool in_the_scratch) {
-    const std::span<PrimRef> run(refs(begin, in_the_scratch), end - begin);
+  Split median_split(uint32_t begin, uint32_t end, bool from_scratch) {
+    const std::span<PrimRef> run(refs(begin, from_scratch), end - begin);
     const Box4 c = centroid2_box(run);
     int axis = 1;
     for (int a = 2; a <= 3; ++a)
@@ -111,7 +113,7 @@ struct HybridSplitter {
     Box4 left, right;
     for (std::size_t i = 0; i < run.size(); ++i) (i < half ? left : right).grow(run[i]);
     const uint32_t mid = begin + uint32_t(half);
-    in_scratch[begin] = in_scratch[mid] = in_the_scratch;
+    in_scratch[begin] = in_scratch[mid] = from_scratch;
     if (mid - begin < kSweepBelow) sort(begin, mid);
     if (end - mid < kSweepBelow) sort(mid, end);
     return {mid, left.aabb(), right.aabb()};

@@ -18,11 +18,11 @@ constexpr std::array kBvhBuilders{
     // the peak on several threads (one thread's is 16 bytes less).
     BvhBuilderInfo{"sah_sweep", "full sweep SAH: every split of each axis' sorted order",
                    build_sah_sweep, 3 * 32 + 3 * 4 + 1 + 2 * 32},
-    // sah_sweep's buffers but the second scratch, and the keys of the run it sorts: at most the
-    // whole, where a large node is split by the sweep after all (no centroid extent).
+    // sah_sweep's buffers but the second scratch, which buffer holds each large node, and each
+    // swept reference's index; the keys of the run it sorts, below 2^12 primitives, are few.
     BvhBuilderInfo{"sah_hybrid",
                    "binned SAH (32 bins) at nodes of 2^12 primitives or more, sweep SAH below",
-                   build_sah_hybrid, 3 * 32 + 3 * 4 + 1 + 32 + 16},
+                   build_sah_hybrid, 3 * 32 + 3 * 4 + 1 + 32 + 1 + 4},
     BvhBuilderInfo{"lbvh",
                    "LBVH (Karras 2012): 30-bit Morton codes, split at the highest differing bit",
                    build_lbvh, 16},

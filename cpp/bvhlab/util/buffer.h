@@ -1,38 +1,39 @@
 #pragma once
 // Buffer<T>: a vector for the large arrays (spheres, nodes). Its elements are default-initialised,
 // so the first write, not the allocation, touches each page. Arrays of 2 MiB or more take their
-// pages from the page pool (page_pool.h), which offers them to the kernel for transparent huge
-// pages (first-touch faults cut 512-fold) and keeps them when the array is freed.
-// SmallPageBuffer<T> is the same with ordinary 4 KiB pages, to measure what huge pages save.
+// pages from the page pool (page_pool.h), offered to the kernel for transparent huge pages
+// (first-touch faults cut 512-fold), and kept when freed where the process keeps freed pages.
+// FreshBuffer<T> always takes fresh pages from the kernel, and SmallPageBuffer<T> fresh 4 KiB
+// pages: to measure what first touches and huge pages cost.
 
 #include <cstddef>
 #include <new>
+#include <utility>
 #include <vector>
 
 #include "bvhlab/util/page_pool.h"
 
 namespace bvhlab {
 
-template <class T, bool HugePages = true>
+template <class T, bool HugePages = true, bool Keepable = true>
 struct PageAllocator {
   using value_type = T;
   template <class U>
   struct rebind {
-    using other = PageAllocator<U, HugePages>;
+    using other = PageAllocator<U, HugePages, Keepable>;
   };
-  static constexpr std::size_t kHugePage = std::size_t{2} << 20;
 
   PageAllocator() = default;
   template <class U>
-  PageAllocator(const PageAllocator<U, HugePages>&) {}
+  PageAllocator(const PageAllocator<U, HugePages, Keepable>&) {}
 
   T* allocate(std::size_t n) {
     const std::size_t bytes = n * sizeof(T);
-    if (bytes < kHugePage) return static_cast<T*>(::operator new(bytes));
-    return static_cast<T*>(take_pages(bytes, HugePages));
+    if (bytes < kHugePageBytes) return static_cast<T*>(::operator new(bytes));
+    return static_cast<T*>(take_pages(bytes, HugePages, Keepable));
   }
   void deallocate(T* p, std::size_t n) {
-    if (n * sizeof(T) < kHugePage) {
+    if (n * sizeof(T) < kHugePageBytes) {
       ::operator delete(p);
     } else {
       give_pages(p);
@@ -51,8 +52,10 @@ struct PageAllocator {
 };
 
 template <class T>
-using Buffer = std::vector<T, PageAllocator<T, true>>;
+using Buffer = std::vector<T, PageAllocator<T, true, true>>;
 template <class T>
-using SmallPageBuffer = std::vector<T, PageAllocator<T, false>>;
+using FreshBuffer = std::vector<T, PageAllocator<T, true, false>>;
+template <class T>
+using SmallPageBuffer = std::vector<T, PageAllocator<T, false, false>>;
 
 }  // namespace bvhlab

@@ -12,12 +12,33 @@ namespace {
 
 constexpr std::size_t kMiB = std::size_t{1} << 20;
 
-TEST(PagePool, BlocksAreWholeHugePagesAligned) {
-  release_kept_pages();
+/* Each test starts with nothing kept and keeps up to `limit` while it runs. */
+class PagePool : public ::testing::Test {
+ protected:
+  void keep(std::size_t limit) {
+    release_kept_pages();
+    keep_freed_pages(limit);
+  }
+  void TearDown() override {
+    keep_freed_pages(0);
+    release_kept_pages();
+  }
+};
+
+/* A kept block keeps what was written to it; the kernel's fresh pages are zero. */
+bool fresh(void* block) {
+  return static_cast<volatile char*>(block)[0] == 0;
+}
+void mark(void* block) {
+  static_cast<volatile char*>(block)[0] = 1;
+}
+
+TEST_F(PagePool, BlocksAreWholeHugePagesAligned) {
+  keep(64 * kMiB);
   const std::size_t mapped = mapped_page_bytes();
-  void* p = take_pages(3 * kMiB, true);
+  void* p = take_pages(3 * kMiB, true, true);
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(p) % kHugePageBytes, 0u);
   EXPECT_EQ(mapped_page_bytes() - mapped, 4 * kMiB);
-  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(p) % (2 * kMiB), 0u);
   std::memset(p, 1, 4 * kMiB);  // the rounding to two huge pages is the caller's to use
   give_pages(p);
   EXPECT_EQ(kept_page_bytes(), 4 * kMiB);
@@ -25,78 +46,90 @@ TEST(PagePool, BlocksAreWholeHugePagesAligned) {
   EXPECT_EQ(kept_page_bytes(), 0u);
 }
 
-TEST(PagePool, AFreedBlockServesTheNextOfItsSize) {
-  release_kept_pages();
-  void* first = take_pages(8 * kMiB, true);
-  static_cast<volatile char*>(first)[0] = 7;
+TEST_F(PagePool, NothingIsKeptUnlessAsked) {
+  keep(0);
+  void* p = take_pages(8 * kMiB, true, true);
+  mark(p);
+  give_pages(p);
+  EXPECT_EQ(kept_page_bytes(), 0u);
+  void* again = take_pages(8 * kMiB, true, true);
+  EXPECT_TRUE(fresh(again));
+  give_pages(again);
+}
+
+TEST_F(PagePool, AFreedBlockServesTheNextOfItsSize) {
+  keep(64 * kMiB);
+  void* first = take_pages(8 * kMiB, true, true);
+  mark(first);
   give_pages(first);
   const std::size_t mapped = mapped_page_bytes();
-  void* second = take_pages(7 * kMiB, true);
+  void* second = take_pages(7 * kMiB, true, true);
   EXPECT_EQ(second, first);
+  EXPECT_FALSE(fresh(second));  // kept, not zeroed again
   EXPECT_EQ(mapped_page_bytes(), mapped);
-  EXPECT_EQ(static_cast<volatile char*>(second)[0], 7);  // kept, not zeroed again
   EXPECT_EQ(kept_page_bytes(), 0u);
   give_pages(second);
-  release_kept_pages();
 }
 
-/* A kept block keeps what was written to it; the kernel's fresh pages are zero. */
-TEST(PagePool, AKeptBlockServesOnlyItsKindAndAtMostTwiceTheSize) {
-  release_kept_pages();
-  void* huge = take_pages(16 * kMiB, true);
-  static_cast<volatile char*>(huge)[0] = 1;
+TEST_F(PagePool, AKeptBlockServesTheSmallestFitWithinTwiceTheSize) {
+  keep(256 * kMiB);
+  void* big = take_pages(40 * kMiB, true, true);
+  void* fit = take_pages(24 * kMiB, true, true);
+  void* exact = take_pages(20 * kMiB, true, true);
+  for (void* p : {big, fit, exact}) {
+    mark(p);
+    give_pages(p);
+  }
+  EXPECT_EQ(take_pages(20 * kMiB, true, true), exact);
+  EXPECT_EQ(take_pages(20 * kMiB, true, true), fit);
+  void* over = take_pages(18 * kMiB, true, true);  // 40 MiB is more than twice 18
+  EXPECT_TRUE(fresh(over));
+  EXPECT_EQ(take_pages(20 * kMiB, true, true), big);  // exactly twice
+  for (void* p : {exact, fit, over, big}) give_pages(p);
+}
+
+TEST_F(PagePool, AKeptBlockServesOnlyItsKind) {
+  keep(64 * kMiB);
+  void* huge = take_pages(16 * kMiB, true, true);
+  mark(huge);
   give_pages(huge);
-  void* small_pages = take_pages(16 * kMiB, false);
-  EXPECT_EQ(static_cast<volatile char*>(small_pages)[0], 0);
-  EXPECT_EQ(kept_page_bytes(), 0u);  // the huge block was unmapped, not kept beside
-  static_cast<volatile char*>(small_pages)[0] = 1;
-  give_pages(small_pages);
-  void* quarter = take_pages(4 * kMiB, false);
-  EXPECT_EQ(static_cast<volatile char*>(quarter)[0], 0);
-  EXPECT_EQ(kept_page_bytes(), 0u);
-  give_pages(quarter);
-  release_kept_pages();
-}
-
-TEST(PagePool, KeepsWhatItIsToldPastAMiss) {
-  release_kept_pages();
-  keep_pages_past_a_miss(48 * kMiB);
-  void* a = take_pages(16 * kMiB, true);
-  give_pages(a);
-  void* b = take_pages(40 * kMiB, true);  // fits no kept block, and a stays
+  void* small_pages = take_pages(16 * kMiB, false, true);
+  EXPECT_TRUE(fresh(small_pages));
+  void* unkept = take_pages(16 * kMiB, true, false);
+  EXPECT_TRUE(fresh(unkept));
   EXPECT_EQ(kept_page_bytes(), 16 * kMiB);
-  give_pages(b);
-  void* c = take_pages(2 * kMiB, true);  // fits neither: the oldest, a, goes, down to 48 MiB
-  EXPECT_EQ(kept_page_bytes(), 40 * kMiB);
-  give_pages(c);
-  keep_pages_past_a_miss(0);
-  release_kept_pages();
+  mark(unkept);
+  give_pages(unkept);  // never kept
+  EXPECT_EQ(kept_page_bytes(), 16 * kMiB);
+  give_pages(small_pages);
 }
 
-TEST(PagePool, KeepsNoMoreThanItsLimit) {
-  release_kept_pages();
-  const std::size_t block = kPoolKeepsAtMost / 2 + 2 * kMiB;  // mapped, never touched
-  void* a = take_pages(block, true);
-  void* b = take_pages(block, true);
+TEST_F(PagePool, KeepsNoMoreThanItsLimitOldestOut) {
+  keep(48 * kMiB);
+  void* a = take_pages(16 * kMiB, true, true);
+  void* b = take_pages(40 * kMiB, true, true);
   give_pages(a);
   give_pages(b);
-  EXPECT_LE(kept_page_bytes(), kPoolKeepsAtMost);
-  EXPECT_EQ(kept_page_bytes(), block);  // the oldest went back to the kernel
-  EXPECT_EQ(take_pages(block, true), b);
+  EXPECT_EQ(kept_page_bytes(), 40 * kMiB);  // a, the oldest, went back to the kernel
+  EXPECT_EQ(take_pages(40 * kMiB, true, true), b);
   give_pages(b);
-  release_kept_pages();
+  keep_freed_pages(8 * kMiB);
+  EXPECT_EQ(kept_page_bytes(), 0u);
 }
 
-TEST(PagePool, BuffersOfTwoMebibytesOrMoreUseIt) {
-  release_kept_pages();
+TEST_F(PagePool, BuffersFromTwoMebibytesUseIt) {
+  keep(64 * kMiB);
   const void* at = nullptr;
   {
-    Buffer<float> floats(kMiB);  // 4 MiB
-    at = floats.data();
+    Buffer<char> bytes(kHugePageBytes);
+    at = bytes.data();
   }
-  EXPECT_EQ(kept_page_bytes(), 4 * kMiB);
-  Buffer<float> again(kMiB);
+  EXPECT_EQ(kept_page_bytes(), kHugePageBytes);
+  { const Buffer<char> below(kHugePageBytes - 1); }
+  EXPECT_EQ(kept_page_bytes(), kHugePageBytes);
+  Buffer<char> again(kHugePageBytes);
   EXPECT_EQ(again.data(), at);
+  { const FreshBuffer<char> never_kept(kHugePageBytes); }
   EXPECT_EQ(kept_page_bytes(), 0u);
 }
 

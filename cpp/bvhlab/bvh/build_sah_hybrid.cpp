@@ -86,9 +86,7 @@ struct HybridSplitter {
         PrimRef* to = refs(begin, !from_scratch);
         each([&](int h) { partition(part[h], all, *s, to, left_at[h], right_at[h]); });
         const uint32_t mid = begin + s->left_count;
-        in_scratch[begin] = in_scratch[mid] = !from_scratch;
-        if (mid - begin < kSweepBelow) sort(begin, mid);
-        if (end - mid < kSweepBelow) sort(mid, end);
+        children_made(begin, mid, end, !from_scratch);
         return {mid, s->left.aabb(), s->right.aabb()};
       }
     }
@@ -113,10 +111,15 @@ struct HybridSplitter {
     Box4 left, right;
     for (std::size_t i = 0; i < run.size(); ++i) (i < half ? left : right).grow(run[i]);
     const uint32_t mid = begin + uint32_t(half);
-    in_scratch[begin] = in_scratch[mid] = from_scratch;
+    children_made(begin, mid, end, from_scratch);
+    return {mid, left.aabb(), right.aabb()};
+  }
+
+  /* Records where the children [begin, mid) and [mid, end) lie and sorts the small ones. */
+  void children_made(uint32_t begin, uint32_t mid, uint32_t end, bool in_the_scratch) {
+    in_scratch[begin] = in_scratch[mid] = in_the_scratch;
     if (mid - begin < kSweepBelow) sort(begin, mid);
     if (end - mid < kSweepBelow) sort(mid, end);
-    return {mid, left.aabb(), right.aabb()};
   }
 
   /* Stably into `out`, the left side from left_at and the right from right_at, a store a

@@ -27,9 +27,9 @@ struct PrimRef {
   static constexpr uint32_t kTag = 1u << 30;
   PrimRef() = default;
   PrimRef(const Aabb& b, uint32_t id)
-      : lo(_mm_move_ss(_mm_setr_ps(0, b.lo.x, b.lo.y, b.lo.z),
-                       _mm_castsi128_ps(_mm_cvtsi32_si128(int(id | kTag))))),
-        hi(_mm_setr_ps(0, b.hi.x, b.hi.y, b.hi.z)) {}
+      : lo(_mm_setr_ps(0, b.lo.x, b.lo.y, b.lo.z)), hi(_mm_setr_ps(0, b.hi.x, b.hi.y, b.hi.z)) {
+    set_id(id);
+  }
   uint32_t id() const { return uint32_t(_mm_cvtsi128_si32(_mm_castps_si128(lo))) & (kTag - 1); }
   void set_id(uint32_t id) {
     lo = _mm_move_ss(lo, _mm_castsi128_ps(_mm_cvtsi32_si128(int(id | kTag))));

@@ -3,6 +3,7 @@
 #include <sys/mman.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -42,10 +43,11 @@ class Pool {
       kept_.erase(best);
       return start;
     }
-    void* start = map(rounded, huge_pages);
+    const bool populate = keepable && rounded <= limit_;  // one that can be kept
+    void* start = map(rounded, huge_pages, populate);
     if (start == nullptr) {
       trim_locked(0);
-      start = map(rounded, huge_pages);
+      start = map(rounded, huge_pages, populate);
       if (start == nullptr) throw std::bad_alloc();
     }
     try {
@@ -104,8 +106,12 @@ class Pool {
   }
 
  private:
-  /* Over-maps by a huge page and trims both ends, for a 2 MiB-aligned start; null on failure. */
-  static void* map(std::size_t bytes, bool huge_pages) {
+  /* Over-maps by a huge page and trims both ends, for a 2 MiB-aligned start; null on failure.
+     With `populate`, every page is faulted in at once: a block that will be kept is then
+     resident in whole, and a buffer that touches more of it than the one before (a build on two
+     threads, which writes a subtree's nodes in a room of their own) meets no fresh page. At 10^6
+     on two threads, sah_hybrid's builds that met three took about 108 ms instead of 99. */
+  static void* map(std::size_t bytes, bool huge_pages, bool populate) {
     const std::size_t mapped = bytes + kHugePageBytes;
     void* raw = mmap(nullptr, mapped, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
     if (raw == MAP_FAILED) return nullptr;
@@ -114,8 +120,14 @@ class Pool {
     if (start > at) munmap(raw, start - at);
     if (const std::uintptr_t end = at + mapped; end > start + bytes)
       munmap(reinterpret_cast<void*>(start + bytes), end - start - bytes);
-    madvise(reinterpret_cast<void*>(start), bytes, huge_pages ? MADV_HUGEPAGE : MADV_NOHUGEPAGE);
-    return reinterpret_cast<void*>(start);
+    void* block = reinterpret_cast<void*>(start);
+    madvise(block, bytes, huge_pages ? MADV_HUGEPAGE : MADV_NOHUGEPAGE);
+    // A kernel before 5.14 has no MADV_POPULATE_WRITE (EINVAL): its pages fault at first touch.
+    if (populate && madvise(block, bytes, MADV_POPULATE_WRITE) != 0 && errno != EINVAL) {
+      munmap(block, bytes);
+      return nullptr;
+    }
+    return block;
   }
 
   /* Unmaps kept blocks, oldest first, down to at most `bytes`. */

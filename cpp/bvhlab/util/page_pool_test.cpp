@@ -1,9 +1,12 @@
 #include "bvhlab/util/page_pool.h"
 
 #include <gtest/gtest.h>
+#include <sys/mman.h>
+#include <unistd.h>
 
 #include <cstdint>
 #include <cstring>
+#include <vector>
 
 #include "bvhlab/util/buffer.h"
 
@@ -31,6 +34,16 @@ bool fresh(void* block) {
 }
 void mark(void* block) {
   static_cast<volatile char*>(block)[0] = 1;
+}
+
+/* How many of the block's pages are resident, by mincore. */
+std::size_t resident_pages(void* block, std::size_t bytes) {
+  const std::size_t page = std::size_t(sysconf(_SC_PAGESIZE));
+  std::vector<unsigned char> in_core((bytes + page - 1) / page);
+  EXPECT_EQ(mincore(block, bytes, in_core.data()), 0);
+  std::size_t resident = 0;
+  for (const unsigned char c : in_core) resident += c & 1;
+  return resident;
 }
 
 TEST_F(PagePool, BlocksAreWholeHugePagesAligned) {
@@ -102,6 +115,23 @@ TEST_F(PagePool, AKeptBlockServesOnlyItsKind) {
   give_pages(unkept);  // never kept
   EXPECT_EQ(kept_page_bytes(), 16 * kMiB);
   give_pages(small_pages);
+}
+
+TEST_F(PagePool, AKeepableBlockIsFaultedInWholeOnlyWhereItCanBeKept) {
+  const std::size_t bytes = 8 * kMiB, pages = bytes / std::size_t(sysconf(_SC_PAGESIZE));
+  keep(64 * kMiB);
+  void* kept = take_pages(bytes, true, true);
+  EXPECT_EQ(resident_pages(kept, bytes), pages);
+  EXPECT_TRUE(fresh(kept));
+  void* unkept = take_pages(bytes, true, false);
+  EXPECT_EQ(resident_pages(unkept, bytes), 0u);
+  void* over_the_limit = take_pages(2 * bytes + 64 * kMiB, true, true);  // never kept
+  EXPECT_EQ(resident_pages(over_the_limit, bytes), 0u);
+  give_pages(over_the_limit);
+  keep(0);
+  void* tool = take_pages(bytes, true, true);
+  EXPECT_EQ(resident_pages(tool, bytes), 0u);
+  for (void* p : {kept, unkept, tool}) give_pages(p);
 }
 
 TEST_F(PagePool, KeepsNoMoreThanItsLimitOldestOut) {

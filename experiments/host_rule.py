@@ -3,8 +3,9 @@ host disturbed too much) and for the analysis (which leaves disturbed repetition
 
 Each repetition carries the host probe's counters (cpp/bench/host_probe.h). On this shared VM
 the host's slow spells show in the branch-predictor calibration (a loop whose branch follows
-the same random bits each time, timed just before and just after the repetition, the greater of
-the two): in two quick runs of homework_table and traversal, the repetitions more than 1.2 times
+the same random bits each time, timed just before and just after the repetition on every CPU the
+process is pinned to, the greatest: the host can slow one vCPU of two, and a two-thread
+repetition then runs at the slower one's pace): in two quick runs of homework_table and traversal, the repetitions more than 1.2 times
 their benchmark's best had it at 1.95 times its best (median; a quarter under 1.85), the others
 at 1.02 (three quarters under 1.07). The shared-cache chase does not follow the spells (1.09
 times its best in those repetitions, 1.06 in the others), nor does the arithmetic chain: both
@@ -33,7 +34,7 @@ STEAL_SHARE = 0.01
 REPLACE_SHARE = 0.5  # a process with more of its repetitions disturbed is run again
 
 RULE_TEXT = (f"a repetition is disturbed when the branch-predictor calibration just before or "
-             f"just after it took more than "
+             f"just after it, on any CPU its process is pinned to, took more than "
              f"{CALIBRATION_MARGIN:g} times the run's best (its {BEST_QUANTILE:.0%} quantile), or "
              f"it saw more than {SWITCHES_PER_SECOND:g} involuntary context switches a second "
              f"(and at least {MIN_SWITCHES}), or steal time above {STEAL_SHARE:.0%} of it; a "

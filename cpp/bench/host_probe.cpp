@@ -11,6 +11,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include <benchmark/benchmark.h>
 
@@ -142,11 +143,34 @@ Calibration run_calibration() {
   c.cache_ns = least_of(3, [&] { benchmark::DoNotOptimize(chase(cache_ring, 0, kCacheSteps)); });
   c.memory_ns = nanoseconds_of([&] { memory_at = chase(memory_ring, memory_at, kMemorySteps); });
   benchmark::DoNotOptimize(memory_at);
+  for (const BranchCalibration& b : branch_calibrations())
+    c.branch_ns = std::max(c.branch_ns, b.ns);
+  return c;
+}
+
+std::vector<BranchCalibration> branch_calibrations() {
+  static const std::vector<std::uint8_t> bits = branch_bits();
   // The predictor relearns the bits over a few runs, whatever the benchmark taught it: those
   // are not timed, then the least of five.
-  for (int i = 0; i < 3; ++i) benchmark::DoNotOptimize(follow(bits));
-  c.branch_ns = least_of(5, [&] { benchmark::DoNotOptimize(follow(bits)); });
-  return c;
+  const auto here = [&] {
+    for (int i = 0; i < 3; ++i) benchmark::DoNotOptimize(follow(bits));
+    const double ns = least_of(5, [&] { benchmark::DoNotOptimize(follow(bits)); });
+    return BranchCalibration{sched_getcpu(), ns};
+  };
+  const std::vector<int> cpus = allowed_cpus();
+  if (cpus.size() <= 1) return {here()};
+  std::vector<BranchCalibration> each;
+  for (const int cpu : cpus) {
+    BranchCalibration b{-1, 0.0};
+    std::thread([&] {
+      cpu_set_t one;
+      CPU_ZERO(&one);
+      CPU_SET(cpu, &one);
+      if (sched_setaffinity(0, sizeof one, &one) == 0) b = here();
+    }).join();
+    if (b.cpu >= 0) each.push_back(b);
+  }
+  return each;
 }
 
 }  // namespace bvhlab::bench

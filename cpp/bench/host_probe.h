@@ -17,8 +17,8 @@ namespace bvhlab::bench {
    KiB of free memory the kernel has reported to the hypervisor (free page reporting), -1 where
    it reports none: the host takes such pages back, and backs them anew when they are next
    touched, maybe with small pages, which slow a memory-bound build on huge pages. And the
-   bytes the page pool (bvhlab/util/page_pool.h) has mapped afresh (not all of them touched): a
-   build that found no kept pages from the builds before it. */
+   bytes the page pool (bvhlab/util/page_pool.h) has mapped afresh (and faulted in, as the
+   benchmarks keep freed pages): a build that found no kept pages from the builds before it. */
 struct HostSample {
   double steal_seconds = 0, idle_seconds = 0;
   std::int64_t involuntary_switches = 0, minor_faults = 0, reported_kib = -1;
@@ -33,11 +33,21 @@ HostSample sample_host();
    whose branch follows the same 16 Ki random bits four times, after three untimed runs the least
    of five (the branch predictor's: it learns the bits to under half a nanosecond a branch, and in
    this VM's slow spells, which slow a trace by half, it takes twice as long: the index that
-   follows them). */
+   follows them). The branch loop runs on every CPU the process may use, the greatest kept: the
+   host can slow one vCPU and not the other, and a repetition on two threads is as slow as the
+   slower. */
 struct Calibration {
   double compute_ns, cache_ns, memory_ns, branch_ns;
 };
 Calibration run_calibration();
+
+/* The branch loop's time on each CPU the process may use, a thread pinned to each in turn (on
+   this thread where it may use one), and the CPU it ran on. */
+struct BranchCalibration {
+  int cpu;
+  double ns;
+};
+std::vector<BranchCalibration> branch_calibrations();
 
 /* The CPUs this process may run on (its affinity mask). */
 std::vector<int> allowed_cpus();

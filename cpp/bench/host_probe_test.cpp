@@ -94,5 +94,24 @@ TEST(HostProbe, CalibrationTimesEachPartOfTheKernel) {
   EXPECT_GT(c.branch_ns, 6e3);
 }
 
+TEST(HostProbe, BranchCalibrationRunsOnEveryAllowedCpu) {
+  std::vector<int> ran_on;
+  for (const BranchCalibration& b : branch_calibrations()) {
+    ran_on.push_back(b.cpu);
+    EXPECT_GT(b.ns, 6e3);
+  }
+  EXPECT_EQ(ran_on, allowed_cpus());
+  cpu_set_t saved;
+  ASSERT_EQ(sched_getaffinity(0, sizeof saved, &saved), 0);
+  cpu_set_t one;
+  CPU_ZERO(&one);
+  CPU_SET(allowed_cpus().back(), &one);
+  ASSERT_EQ(sched_setaffinity(0, sizeof one, &one), 0);
+  const std::vector<BranchCalibration> alone = branch_calibrations();
+  ASSERT_EQ(sched_setaffinity(0, sizeof saved, &saved), 0);
+  ASSERT_EQ(alone.size(), 1u);
+  EXPECT_EQ(alone[0].cpu, allowed_cpus().back());
+}
+
 }  // namespace
 }  // namespace bvhlab::bench

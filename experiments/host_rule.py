@@ -2,16 +2,16 @@
 host disturbed too much) and for the analysis (which leaves disturbed repetitions out).
 
 Each repetition carries the host probe's counters (cpp/bench/host_probe.h). On this shared VM
-the host's slow spells show in the branch-predictor calibration (a loop whose branch follows
-the same random bits each time, timed just before and just after the repetition on every CPU the
+the host's slow spells show in the branch-predictor calibration (a loop whose branch follows the
+same random bits each time, timed just before and just after the repetition on every CPU the
 process is pinned to, the greatest: the host can slow one vCPU of two, and a two-thread
-repetition then runs at the slower one's pace): in two quick runs of homework_table and traversal, the repetitions more than 1.2 times
-their benchmark's best had it at 1.95 times its best (median; a quarter under 1.85), the others
-at 1.02 (three quarters under 1.07). The shared-cache chase does not follow the spells (1.09
-times its best in those repetitions, 1.06 in the others), nor does the arithmetic chain: both
-are recorded, neither judged. Another process on the same CPU shows in the involuntary context
-switches; a hypervisor that takes the CPU away, in the steal time. A repetition is disturbed
-when any of these says so.
+repetition then runs at the slower one's pace): in two quick runs of homework_table and
+traversal, the repetitions more than 1.2 times their benchmark's best had it at 1.95 times its
+best (median; a quarter under 1.85), the others at 1.02 (three quarters under 1.07). The
+shared-cache chase does not follow the spells (1.09 times its best in those repetitions, 1.06 in
+the others), nor does the arithmetic chain: both are recorded, neither judged. Another process
+on the same CPU shows in the involuntary context switches; a hypervisor that takes the CPU away,
+in the steal time. A repetition is disturbed when any of these says so.
 """
 from __future__ import annotations
 

@@ -8,9 +8,11 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <thread>
 
 #include <benchmark/benchmark.h>
@@ -128,7 +130,6 @@ double least_of(int runs, Fn&& fn) {
 Calibration run_calibration() {
   static const std::vector<std::uint32_t> cache_ring = ring_of(20);
   static const std::vector<std::uint32_t> memory_ring = ring_of(24);
-  static const std::vector<std::uint8_t> bits = branch_bits();
   static std::uint32_t memory_at = 0;
   Calibration c{};
   c.compute_ns = nanoseconds_of([] {
@@ -161,15 +162,21 @@ std::vector<BranchCalibration> branch_calibrations() {
   if (cpus.size() <= 1) return {here()};
   std::vector<BranchCalibration> each;
   for (const int cpu : cpus) {
-    BranchCalibration b{-1, 0.0};
-    std::thread([&] {
-      cpu_set_t one;
-      CPU_ZERO(&one);
-      CPU_SET(cpu, &one);
-      if (sched_setaffinity(0, sizeof one, &one) == 0) b = here();
-    }).join();
-    if (b.cpu >= 0) each.push_back(b);
+    std::optional<BranchCalibration> on_cpu;
+    try {
+      std::thread([&] {
+        cpu_set_t one;
+        CPU_ZERO(&one);
+        CPU_SET(cpu, &one);
+        if (sched_setaffinity(0, sizeof one, &one) == 0) on_cpu = here();
+      }).join();
+    } catch (const std::system_error&) {
+      // No thread to spare: the other CPUs' times, or this thread's below.
+    }
+    if (on_cpu) each.push_back(*on_cpu);
   }
+  // Pinned nowhere (a CPU gone offline, say): this thread's CPU rather than no time at all.
+  if (each.empty()) each.push_back(here());
   return each;
 }
 

@@ -17,8 +17,8 @@ namespace bvhlab::bench {
    KiB of free memory the kernel has reported to the hypervisor (free page reporting), -1 where
    it reports none: the host takes such pages back, and backs them anew when they are next
    touched, maybe with small pages, which slow a memory-bound build on huge pages. And the
-   bytes the page pool (bvhlab/util/page_pool.h) has mapped afresh (and faulted in, as the
-   benchmarks keep freed pages): a build that found no kept pages from the builds before it. */
+   bytes the page pool (bvhlab/util/page_pool.h) has mapped afresh: a cold build's fresh
+   buffers, or a build that found no kept block from the builds before it. */
 struct HostSample {
   double steal_seconds = 0, idle_seconds = 0;
   std::int64_t involuntary_switches = 0, minor_faults = 0, reported_kib = -1;

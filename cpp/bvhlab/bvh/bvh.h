@@ -27,7 +27,7 @@ static_assert(sizeof(BvhNode) == 32);
 
 /* nodes[0] is the root; every child has a higher index than its parent. */
 struct Bvh {
-  Buffer<BvhNode> nodes;  // huge pages: a build faults its nodes in 2 MiB at a time
+  Buffer<BvhNode> nodes;  // huge pages: faulted in 2 MiB at a time, or kept (page_pool.h)
   std::vector<uint32_t> prim_ids;
 
   std::size_t bytes() const {

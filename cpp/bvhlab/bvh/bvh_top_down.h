@@ -113,9 +113,10 @@ Bvh build_top_down(uint32_t n, const BvhConfig& config, Splitter& splitter) {
   Bvh bvh;
   if (n == 0) return bvh;
   const int threads = std::max(config.threads, 1);
-  // Room for the most nodes n primitives can need; pages never touched cost nothing. On several
-  // threads the pages where a right subtree was first written stay resident after it moved down:
-  // about 8 MiB at 10^6, within the two nodes a primitive that the memory estimates allow.
+  // Room for the most nodes n primitives can need; pages never touched cost nothing (where
+  // freed pages are not kept: page_pool.h). On several threads the pages where a right subtree
+  // was first written stay resident after it moved down: about 8 MiB at 10^6, within the two
+  // nodes a primitive that the memory estimates allow.
   bvh.nodes.resize(2 * std::size_t{n} - 1);
   const uint32_t end = top_down_detail::subtree({0, n, 0, splitter.bounds(threads)}, 0, 1,
                                                 bvh.nodes, config, splitter, threads);

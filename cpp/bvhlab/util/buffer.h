@@ -2,7 +2,8 @@
 // Buffer<T>: a vector for the large arrays (spheres, nodes). Its elements are default-initialised,
 // so the first write, not the allocation, touches each page. Arrays of 2 MiB or more take their
 // pages from the page pool (page_pool.h), offered to the kernel for transparent huge pages
-// (first-touch faults cut 512-fold), and kept when freed where the process keeps freed pages.
+// (first-touch faults cut 512-fold), and kept when freed where the process keeps freed pages;
+// such a process has each block faulted in whole when the pool maps it.
 // FreshBuffer<T> always takes fresh pages from the kernel, and SmallPageBuffer<T> fresh 4 KiB
 // pages: to measure what first touches and huge pages cost.
 

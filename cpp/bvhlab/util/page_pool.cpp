@@ -12,6 +12,10 @@
 #include <mutex>
 #include <new>
 
+#ifndef MADV_POPULATE_WRITE  // a C library before glibc 2.35; the kernel's value
+#define MADV_POPULATE_WRITE 23
+#endif
+
 namespace bvhlab {
 
 namespace {
@@ -107,10 +111,10 @@ class Pool {
 
  private:
   /* Over-maps by a huge page and trims both ends, for a 2 MiB-aligned start; null on failure.
-     With `populate`, every page is faulted in at once: a block that will be kept is then
-     resident in whole, and a buffer that touches more of it than the one before (a build on two
-     threads, which writes a subtree's nodes in a room of their own) meets no fresh page. At 10^6
-     on two threads, sah_hybrid's builds that met three took about 108 ms instead of 99. */
+     With `populate`, every page is faulted in at once, so a kept block is resident in whole: a
+     buffer that touches more of it than the one before (a build on two threads writes a
+     subtree's nodes in a room of their own) meets no fresh page, whose fault here costs
+     milliseconds. */
   static void* map(std::size_t bytes, bool huge_pages, bool populate) {
     const std::size_t mapped = bytes + kHugePageBytes;
     void* raw = mmap(nullptr, mapped, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);

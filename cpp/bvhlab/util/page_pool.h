@@ -28,8 +28,8 @@ std::size_t freed_pages_kept_limit() noexcept;
    within the limit, and a kept block of the same kind serves a request it fits within twice the
    size; the others are fresh pages from the kernel and go back to it when freed. While the
    process keeps freed pages, a keepable block within the limit is faulted in whole when it is
-   mapped. Throws
-   std::bad_alloc when the kernel has no memory, even once the kept blocks are unmapped. */
+   mapped. Throws std::bad_alloc when the kernel has no memory, even once the kept blocks are
+   unmapped. */
 void* take_pages(std::size_t bytes, bool huge_pages, bool keepable);
 /* Gives back a block take_pages returned; anything else aborts the process. */
 void give_pages(void* block) noexcept;
@@ -37,7 +37,8 @@ void give_pages(void* block) noexcept;
 void release_kept_pages() noexcept;
 /* Bytes in kept blocks. */
 std::size_t kept_page_bytes() noexcept;
-/* Bytes mapped afresh since the process began (all touched only while freed pages are kept). */
+/* Bytes mapped afresh since the process began; of them, only the keepable blocks within the
+   limit were faulted in when mapped. */
 std::size_t mapped_page_bytes() noexcept;
 
 }  // namespace bvhlab

@@ -119,6 +119,11 @@ TEST_F(PagePool, AKeptBlockServesOnlyItsKind) {
 
 TEST_F(PagePool, AKeepableBlockIsFaultedInWholeOnlyWhereItCanBeKept) {
   const std::size_t bytes = 8 * kMiB, pages = bytes / std::size_t(sysconf(_SC_PAGESIZE));
+  void* probe = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  ASSERT_NE(probe, MAP_FAILED);
+  const bool kernel_populates = madvise(probe, bytes, MADV_POPULATE_WRITE) == 0;
+  munmap(probe, bytes);
+  if (!kernel_populates) GTEST_SKIP() << "the kernel has no MADV_POPULATE_WRITE";
   keep(64 * kMiB);
   void* kept = take_pages(bytes, true, true);
   EXPECT_EQ(resident_pages(kept, bytes), pages);
@@ -129,9 +134,9 @@ TEST_F(PagePool, AKeepableBlockIsFaultedInWholeOnlyWhereItCanBeKept) {
   EXPECT_EQ(resident_pages(over_the_limit, bytes), 0u);
   give_pages(over_the_limit);
   keep(0);
-  void* tool = take_pages(bytes, true, true);
-  EXPECT_EQ(resident_pages(tool, bytes), 0u);
-  for (void* p : {kept, unkept, tool}) give_pages(p);
+  void* while_none_kept = take_pages(bytes, true, true);
+  EXPECT_EQ(resident_pages(while_none_kept, bytes), 0u);
+  for (void* p : {kept, unkept, while_none_kept}) give_pages(p);
 }
 
 TEST_F(PagePool, KeepsNoMoreThanItsLimitOldestOut) {

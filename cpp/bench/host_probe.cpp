@@ -31,6 +31,13 @@ std::vector<int> allowed_cpus() {
   return cpus;
 }
 
+bool pin_to_cpu(int cpu) {
+  cpu_set_t one;
+  CPU_ZERO(&one);
+  CPU_SET(cpu, &one);
+  return sched_setaffinity(0, sizeof one, &one) == 0;
+}
+
 HostSample sample_host() {
   static const std::vector<int> cpus = allowed_cpus();
   static const double tick = 1.0 / double(sysconf(_SC_CLK_TCK));
@@ -165,10 +172,7 @@ std::vector<BranchCalibration> branch_calibrations() {
     std::optional<BranchCalibration> on_cpu;
     try {
       std::thread([&] {
-        cpu_set_t one;
-        CPU_ZERO(&one);
-        CPU_SET(cpu, &one);
-        if (sched_setaffinity(0, sizeof one, &one) == 0) on_cpu = here();
+        if (pin_to_cpu(cpu)) on_cpu = here();
       }).join();
     } catch (const std::system_error&) {
       // No thread to spare: the other CPUs' times, or this thread's below.

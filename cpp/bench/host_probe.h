@@ -51,5 +51,7 @@ std::vector<BranchCalibration> branch_calibrations();
 
 /* The CPUs this process may run on (its affinity mask). */
 std::vector<int> allowed_cpus();
+/* Pins the calling thread to `cpu` alone; false where the kernel refuses. */
+bool pin_to_cpu(int cpu);
 
 }  // namespace bvhlab::bench

@@ -21,10 +21,7 @@ TEST(HostProbe, AllowedCpusFollowTheAffinityMask) {
   ASSERT_EQ(sched_getaffinity(0, sizeof saved, &saved), 0);
   const std::vector<int> all = allowed_cpus();
   ASSERT_FALSE(all.empty());
-  cpu_set_t one;
-  CPU_ZERO(&one);
-  CPU_SET(all.back(), &one);
-  ASSERT_EQ(sched_setaffinity(0, sizeof one, &one), 0);
+  ASSERT_TRUE(pin_to_cpu(all.back()));
   EXPECT_EQ(allowed_cpus(), std::vector<int>{all.back()});
   ASSERT_EQ(sched_setaffinity(0, sizeof saved, &saved), 0);
   EXPECT_EQ(allowed_cpus(), all);
@@ -103,10 +100,7 @@ TEST(HostProbe, BranchCalibrationRunsOnEveryAllowedCpu) {
   EXPECT_EQ(ran_on, allowed_cpus());
   cpu_set_t saved;
   ASSERT_EQ(sched_getaffinity(0, sizeof saved, &saved), 0);
-  cpu_set_t one;
-  CPU_ZERO(&one);
-  CPU_SET(allowed_cpus().back(), &one);
-  ASSERT_EQ(sched_setaffinity(0, sizeof one, &one), 0);
+  ASSERT_TRUE(pin_to_cpu(allowed_cpus().back()));
   const std::vector<BranchCalibration> alone = branch_calibrations();
   ASSERT_EQ(sched_setaffinity(0, sizeof saved, &saved), 0);
   ASSERT_EQ(alone.size(), 1u);

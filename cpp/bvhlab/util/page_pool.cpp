@@ -47,7 +47,7 @@ class Pool {
       kept_.erase(best);
       return start;
     }
-    const bool populate = keepable && rounded <= limit_;  // one that can be kept
+    const bool populate = can_keep(rounded, keepable);
     void* start = map(rounded, huge_pages, populate);
     if (start == nullptr) {
       trim_locked(0);
@@ -73,7 +73,7 @@ class Pool {
     }
     const Block b = it->second;
     out_.erase(it);
-    if (!b.keepable || b.bytes > limit_) {
+    if (!can_keep(b.bytes, b.keepable)) {
       munmap(b.start, b.bytes);
       return;
     }
@@ -110,6 +110,8 @@ class Pool {
   }
 
  private:
+  bool can_keep(std::size_t bytes, bool keepable) const { return keepable && bytes <= limit_; }
+
   /* Over-maps by a huge page and trims both ends, for a 2 MiB-aligned start; null on failure.
      With `populate`, every page is faulted in at once, so a kept block is resident in whole: a
      buffer that touches more of it than the one before (a build on two threads writes a

@@ -9,7 +9,17 @@ repetition then runs at the slower one's pace): in two quick runs of homework_ta
 traversal, the repetitions more than 1.2 times their benchmark's best had it at 1.95 times its
 best (median; a quarter under 1.85), the others at 1.02 (three quarters under 1.07). The
 shared-cache chase does not follow the spells (1.09 times its best in those repetitions, 1.06 in
-the others), nor does the arithmetic chain: both are recorded, neither judged. Another process
+the others), nor does the arithmetic chain: both are recorded, neither judged. Nor does any
+calibration on one CPU at a time see a host that runs both vCPUs on one core (SMT siblings, or
+in turns without steal): each vCPU alone runs at full speed, both at once at about half. In one
+process of threads at 10^6 every two-thread line ran so (sah_hybrid 157-161 ms against 95-106
+in the seven processes around it, one-thread lines unchanged, every one-CPU calibration as in
+the others). A kernel of independent multiply-adds, bound by the core's throughput, about 5 ms
+on every CPU at once and on each alone, is meant to see it; the lesser of the ratios just before
+and just after a repetition is kept, as any thread that wakes while both CPUs run the kernel
+raises one. Here it was 0.95-1.04 in quick runs of threads and secondary (168 repetitions) and at
+most 1.13 in 100 samples of one side; two threads on one vCPU, taking turns, made it 1.4-2.0,
+and a busy SMT sibling halves the throughput it is bound by. Another process
 on the same CPU shows in the involuntary context switches; a hypervisor that takes the CPU away,
 in the steal time. A repetition is disturbed when any of these says so.
 """
@@ -19,15 +29,17 @@ import math
 from collections.abc import Mapping, Sequence
 
 CALIBRATION = "host_calibration_branch_ns"
+TOGETHER = "host_calibration_together_ratio"
 SWITCHES = "host_involuntary_switches"
 STEAL = "host_steal_s"
 WALL = "host_wall_s"
 PROBE_COUNTERS = ("host_started_s", WALL, "host_calibration_compute_ns",
-                  "host_calibration_cache_ns", "host_calibration_memory_ns", CALIBRATION, STEAL,
-                  "host_idle_s", SWITCHES)
+                  "host_calibration_cache_ns", "host_calibration_memory_ns", CALIBRATION, TOGETHER,
+                  STEAL, "host_idle_s", SWITCHES)
 
 CALIBRATION_MARGIN = 1.5  # disturbed above 1.5 times the run's best calibration
 BEST_QUANTILE = 0.10  # the run's best: its 10th percentile, not one lucky minimum
+TOGETHER_MARGIN = 1.25  # above this the CPUs share a core; noise here stays under 1.15
 SWITCHES_PER_SECOND = 50.0  # undisturbed runs here see 0 to 10 a second; a CPU shared, 100 or more
 MIN_SWITCHES = 10  # a two-thread repetition of 30 ms can see 7 with nothing else running
 STEAL_SHARE = 0.01
@@ -36,7 +48,9 @@ REPLACE_SHARE = 0.5  # a process with more of its repetitions disturbed is run a
 RULE_TEXT = (f"a repetition is disturbed when the branch-predictor calibration just before or "
              f"just after it, on any CPU its process is pinned to, took more than "
              f"{CALIBRATION_MARGIN:g} times the run's best (its {BEST_QUANTILE:.0%} quantile), or "
-             f"it saw more than {SWITCHES_PER_SECOND:g} involuntary context switches a second "
+             f"a multiply-add kernel on all those CPUs at once took more than "
+             f"{TOGETHER_MARGIN:g} times as long as on each alone both before and after it, or it "
+             f"saw more than {SWITCHES_PER_SECOND:g} involuntary context switches a second "
              f"(and at least {MIN_SWITCHES}), or steal time above {STEAL_SHARE:.0%} of it; a "
              f"process with more than {REPLACE_SHARE:.0%} of its repetitions disturbed is run "
              f"again, within the budget, judged once more against the best of all the "
@@ -62,6 +76,7 @@ def is_disturbed(rep: Mapping[str, float], best: float) -> bool:
     wall = max(float(rep[WALL]), 1e-9)
     switches = float(rep[SWITCHES])
     return (float(rep[CALIBRATION]) > CALIBRATION_MARGIN * best
+            or float(rep[TOGETHER]) > TOGETHER_MARGIN
             or (switches >= MIN_SWITCHES and switches / wall > SWITCHES_PER_SECOND)
             or float(rep[STEAL]) > STEAL_SHARE * wall)
 

@@ -1,4 +1,4 @@
-"""The rule of disturbed repetitions: numpy's quantile without numpy, and each of its three causes
+"""The rule of disturbed repetitions: numpy's quantile without numpy, and each of its four causes
 at its threshold and on either side of it."""
 from __future__ import annotations
 
@@ -13,7 +13,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 import host_rule  # noqa: E402
 from host_rule import (CALIBRATION, CALIBRATION_MARGIN, MIN_SWITCHES, STEAL, STEAL_SHARE,  # noqa: E402
-                       SWITCHES, SWITCHES_PER_SECOND, WALL)
+                       SWITCHES, SWITCHES_PER_SECOND, TOGETHER, TOGETHER_MARGIN, WALL)
 
 ARRAYS = [[4.0], [3.0, 1.0], [3.0, 1.0, 2.0], [5.0, 1.0, 4.0, 2.0, 3.0, 10.0],
           [0.25, 7.5, 7.5, 1e6, -3.0, 0.0, 2.0, 2.0, 9.0, 11.0, 13.5]]
@@ -37,8 +37,9 @@ BEST = 100.0
 
 
 def rep(calibration: float = BEST, switches: float = 0, steal: float = 0.0,
-        wall: float = 1.0) -> dict[str, float]:
-    return {CALIBRATION: calibration, SWITCHES: switches, STEAL: steal, WALL: wall}
+        wall: float = 1.0, together: float = 1.0) -> dict[str, float]:
+    return {CALIBRATION: calibration, SWITCHES: switches, STEAL: steal, WALL: wall,
+            TOGETHER: together}
 
 
 @pytest.mark.parametrize("calibration, disturbed", [
@@ -50,6 +51,16 @@ def rep(calibration: float = BEST, switches: float = 0, steal: float = 0.0,
 ])
 def test_a_slow_calibration_after_it_disturbed_it(calibration: float, disturbed: bool) -> None:
     assert host_rule.is_disturbed(rep(calibration=calibration), BEST) is disturbed
+
+
+@pytest.mark.parametrize("together, disturbed", [
+    (1.0, False),
+    (TOGETHER_MARGIN, False),  # at the margin: not above it
+    (TOGETHER_MARGIN + 0.01, True),
+    (2.0, True),  # both vCPUs on one core of the host
+])
+def test_cpus_that_slow_each_other_disturbed_it(together: float, disturbed: bool) -> None:
+    assert host_rule.is_disturbed(rep(together=together), BEST) is disturbed
 
 
 @pytest.mark.parametrize("switches, wall, disturbed", [

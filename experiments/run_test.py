@@ -35,6 +35,7 @@ FAKE_BINARY = textwrap.dedent("""\
         host = {"host_started_s": 0.1, "host_wall_s": 0.02, "host_calibration_compute_ns": 100.0,
                 "host_calibration_cache_ns": 50.0, "host_calibration_memory_ns": 90.0,
                 "host_calibration_branch_ns": 60.0 if first and slow else 30.0,
+                "host_calibration_together_ratio": 1.0,
                 "host_steal_s": 0.0, "host_idle_s": 0.0,
                 "host_involuntary_switches": 500 if first and not slow else 0}
     names = ["BM_Build/n:10", "BM_Build/n:100"]

@@ -155,8 +155,8 @@ def test_a_file_that_is_not_text_or_cannot_be_read(tmp_path, monkeypatch):
 
 PROBE = {"host_started_s": 1.0, "host_wall_s": 0.1, "host_calibration_compute_ns": 1e6,
          "host_calibration_cache_ns": 3e5, "host_calibration_memory_ns": 1e6,
-         "host_calibration_branch_ns": 3e4, "host_steal_s": 0.0,
-         "host_idle_s": 0.0, "host_involuntary_switches": 0.0}
+         "host_calibration_branch_ns": 3e4, "host_calibration_together_ratio": 1.0,
+         "host_steal_s": 0.0, "host_idle_s": 0.0, "host_involuntary_switches": 0.0}
 
 
 def _two_processes(tmp_path: Path, statuses: tuple[str, str] = ("kept", "kept"),

@@ -2,8 +2,10 @@
 its processes (and how many ran again because the host disturbed them), the share of
 repetitions left out as disturbed, the spread of the repetitions that count (the median over
 its benchmarks of their coefficient of variation, within a process and between the processes'
-medians), and the host speed index (the branch-predictor calibration, experiments/host_rule.py)
-at its best and at its median."""
+medians), the host speed index (the branch-predictor calibration, experiments/host_rule.py)
+at its best and at its median, and the greatest ratio of the multiply-add kernel on all the
+process's CPUs at once to each alone (1 for one CPU; about 2 where the host ran them on one
+core)."""
 from __future__ import annotations
 
 from collections.abc import Mapping
@@ -39,8 +41,10 @@ def row(loaded: Loaded) -> dict:
     kept = host[host["left_out"] != "replaced"]
     processes = loaded.processes
     within, between = spreads(loaded.frame)
-    probe = runner_module("host_rule").CALIBRATION
+    rule = runner_module("host_rule")
+    probe = rule.CALIBRATION
     has_probe = probe in kept.columns
+    has_together = rule.TOGETHER in kept.columns
     return {"experiment": loaded.experiment,
             "processes": sum(p["status"] == "kept" for p in processes),
             "run_again": sum(p["status"] == "replaced" for p in processes),
@@ -48,7 +52,8 @@ def row(loaded: Loaded) -> dict:
             "disturbed": float((kept["left_out"] == "disturbed").mean()) if has_probe else float("nan"),
             "cv_within": within, "cv_between": between,
             "calibration_best_ns": float(kept[probe].quantile(0.1)) if has_probe else float("nan"),
-            "calibration_median_ns": float(kept[probe].median()) if has_probe else float("nan")}
+            "calibration_median_ns": float(kept[probe].median()) if has_probe else float("nan"),
+            "together_greatest": float(kept[rule.TOGETHER].max()) if has_together else float("nan")}
 
 
 def table(files: Mapping[str, Loaded]) -> pd.DataFrame:
@@ -61,12 +66,14 @@ def _percent(x: float) -> str:
 
 def markdown(t: pd.DataFrame) -> str:
     lines = ["| experiment | processes (run again) | repetitions | disturbed, left out | "
-             "CV within a process | CV between processes | calibration best / median |",
-             "|---|---:|---:|---:|---:|---:|---:|"]
+             "CV within a process | CV between processes | calibration best / median | "
+             "CPUs at once / alone, greatest |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|"]
     for r in t.itertuples():
         calibration = "no probe" if np.isnan(r.calibration_best_ns) else \
             f"{fmt.seconds(r.calibration_best_ns * 1e-9)} / {fmt.seconds(r.calibration_median_ns * 1e-9)}"
+        together = "–" if np.isnan(r.together_greatest) else f"{r.together_greatest:.2f}"
         lines.append(f"| {r.experiment} | {r.processes} ({r.run_again}) | {r.repetitions} | "
                      f"{_percent(r.disturbed)} | {_percent(r.cv_within)} | "
-                     f"{_percent(r.cv_between)} | {calibration} |")
+                     f"{_percent(r.cv_between)} | {calibration} | {together} |")
     return "\n".join(lines) + "\n"

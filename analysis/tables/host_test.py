@@ -35,5 +35,13 @@ def test_every_quick_fixture_has_a_row_with_its_processes():
 def test_a_file_without_the_probe_says_so():
     loaded = load_file(QUICK / "process_times.json")
     row = host.row(loaded)
-    assert math.isnan(row["disturbed"])
+    assert math.isnan(row["disturbed"]) and math.isnan(row["together_greatest"])
     assert "no probe" in host.markdown(pd.DataFrame([row]))
+
+
+def test_the_greatest_ratio_of_the_cpus_at_once_to_alone_is_shown():
+    loaded = load_file(QUICK / "threads.json")
+    row = host.row(loaded)
+    kept = loaded.host[loaded.host["left_out"] != "replaced"]
+    assert row["together_greatest"] == kept["host_calibration_together_ratio"].max()
+    assert f"| {row['together_greatest']:.2f} |" in host.markdown(pd.DataFrame([row]))

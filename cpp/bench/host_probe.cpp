@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <barrier>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -116,6 +117,24 @@ std::vector<std::uint8_t> branch_bits() {
   return sum;
 }
 
+/* 64 multiply-add lanes, eight vectors of eight or more of fewer: more independent chains than
+   the core's multiply-add latency times its units, so that the core's throughput bounds them,
+   the part of a core that a busy sibling takes. About 5 ms, one run: longer than a scheduler's
+   slice, so that vCPUs run in turns on one core slow it too (the least of short runs would be
+   of runs that had the core to themselves). */
+constexpr int kMultiplyAddLanes = 64;
+constexpr std::size_t kMultiplyAddSteps = 5000000;
+
+[[gnu::noinline]] double multiply_adds() {
+  double lanes[kMultiplyAddLanes];
+  for (int k = 0; k < kMultiplyAddLanes; ++k) lanes[k] = 1.0 + 1e-3 * k;
+  for (std::size_t i = 0; i < kMultiplyAddSteps; ++i)
+    for (double& x : lanes) x = x * 0.999999 + 1e-6;
+  double sum = 0;
+  for (const double x : lanes) sum += x;
+  return sum;
+}
+
 template <class Fn>
 double nanoseconds_of(Fn&& fn) {
   const auto start = std::chrono::steady_clock::now();
@@ -153,7 +172,44 @@ Calibration run_calibration() {
   benchmark::DoNotOptimize(memory_at);
   for (const BranchCalibration& b : branch_calibrations())
     c.branch_ns = std::max(c.branch_ns, b.ns);
+  c.together_ratio = together_ratio();
   return c;
+}
+
+double together_ratio() {
+  const std::vector<int> cpus = allowed_cpus();
+  if (cpus.size() <= 1) return 1.0;
+  const auto kernel = [] { benchmark::DoNotOptimize(multiply_adds()); };
+  std::vector<double> alone(cpus.size(), 0.0), together(cpus.size(), 0.0);
+  try {
+    for (std::size_t i = 0; i < cpus.size(); ++i) {
+      // Where the kernel refuses a pin the thread runs where it is put: a blunter ratio, not none.
+      std::thread([&] {
+        pin_to_cpu(cpus[i]);
+        alone[i] = nanoseconds_of(kernel);
+      }).join();
+    }
+    std::barrier start_together(std::ptrdiff_t(cpus.size()));
+    std::vector<std::jthread> threads;
+    try {
+      for (std::size_t i = 0; i < cpus.size(); ++i) {
+        threads.emplace_back([&, i] {
+          pin_to_cpu(cpus[i]);
+          start_together.arrive_and_wait();
+          together[i] = nanoseconds_of(kernel);
+        });
+      }
+    } catch (const std::system_error&) {
+      // The threads started wait for those that are not: arrive for them, then report none.
+      for (std::size_t i = threads.size(); i < cpus.size(); ++i) start_together.arrive_and_drop();
+      return 1.0;
+    }
+  } catch (const std::system_error&) {
+    return 1.0;  // no thread to spare: nothing measured, no sign of sharing
+  }
+  double ratio = 0.0;
+  for (std::size_t i = 0; i < cpus.size(); ++i) ratio = std::max(ratio, together[i] / alone[i]);
+  return ratio;
 }
 
 std::vector<BranchCalibration> branch_calibrations() {

@@ -35,9 +35,9 @@ HostSample sample_host();
    this VM's slow spells, which slow a trace by half, it takes twice as long: the index that
    follows them). The branch loop runs on every CPU the process may use, the greatest kept: the
    host can slow one vCPU and not the other, and a repetition on two threads is as slow as the
-   slower. */
+   slower. And the ratio together_ratio() returns. */
 struct Calibration {
-  double compute_ns, cache_ns, memory_ns, branch_ns;
+  double compute_ns, cache_ns, memory_ns, branch_ns, together_ratio;
 };
 Calibration run_calibration();
 
@@ -48,6 +48,14 @@ struct BranchCalibration {
   double ns;
 };
 std::vector<BranchCalibration> branch_calibrations();
+
+/* How much the CPUs this process may use slow each other: a kernel of independent multiply-adds
+   (bound by the core's throughput, not its latency), about 5 ms, timed on every CPU at once over
+   its time on each alone; the greatest ratio over the CPUs, and 1 on one CPU. About 1 where each
+   vCPU has a core of its own; near 2 where the host runs both on one core, as SMT siblings or in
+   turns, which halves a two-thread repetition's speedup while each vCPU alone, and so every
+   calibration on one CPU at a time, runs at full speed. */
+double together_ratio();
 
 /* The CPUs this process may run on (its affinity mask). */
 std::vector<int> allowed_cpus();

@@ -91,6 +91,18 @@ TEST(HostProbe, CalibrationTimesEachPartOfTheKernel) {
   EXPECT_GT(c.branch_ns, 6e3);
 }
 
+TEST(HostProbe, TogetherRatioComparesEveryAllowedCpuAtOnceWithEachAlone) {
+  const double ratio = together_ratio();
+  EXPECT_TRUE(std::isfinite(ratio));
+  EXPECT_GT(ratio, 0.0);
+  cpu_set_t saved;
+  ASSERT_EQ(sched_getaffinity(0, sizeof saved, &saved), 0);
+  ASSERT_TRUE(pin_to_cpu(allowed_cpus().back()));
+  const double alone = together_ratio();
+  ASSERT_EQ(sched_setaffinity(0, sizeof saved, &saved), 0);
+  EXPECT_EQ(alone, 1.0);  // one CPU has nothing to share
+}
+
 TEST(HostProbe, BranchCalibrationRunsOnEveryAllowedCpu) {
   std::vector<int> ran_on;
   for (const BranchCalibration& b : branch_calibrations()) {

@@ -62,9 +62,10 @@ double seconds_since_start() {
 /* The host's part in the repetition that just ended, as counters of its own (names starting
    host_), after its timed loop: they cost the measurement nothing. A calibration is the lesser
    of the runs just before and just after the repetition (high only when the host was slow on
-   both sides of it, not for a spike of a millisecond in one), except the branch predictor's,
-   the index of the host's slow spells: the greater, since a spell of a few seconds that began
-   or ended during the repetition slowed it. */
+   both sides of it, not for a spike of a millisecond in one; the CPUs' ratio together to alone
+   too, since any thread that wakes while both CPUs run the kernel raises it), except the branch
+   predictor's, the index of the host's slow spells: the greater, since a spell of a few seconds
+   that began or ended during the repetition slowed it. */
 void record_host(benchmark::State& state, double started, const HostSample& before,
                  const Calibration& before_calibration) {
   const double wall = seconds_since_start() - started;
@@ -80,6 +81,8 @@ void record_host(benchmark::State& state, double started, const HostSample& befo
       std::min(before_calibration.memory_ns, after_calibration.memory_ns);
   state.counters["host_calibration_branch_ns"] =
       std::max(before_calibration.branch_ns, after_calibration.branch_ns);
+  state.counters["host_calibration_together_ratio"] =
+      std::min(before_calibration.together_ratio, after_calibration.together_ratio);
   state.counters["host_steal_s"] = after.steal_seconds - before.steal_seconds;
   state.counters["host_idle_s"] = after.idle_seconds - before.idle_seconds;
   state.counters["host_involuntary_switches"] =

@@ -63,6 +63,13 @@ def test_cpus_that_slow_each_other_disturbed_it(together: float, disturbed: bool
     assert host_rule.is_disturbed(rep(together=together), BEST) is disturbed
 
 
+def test_a_repetition_measured_before_the_ratio_was_recorded_is_judged_by_the_rest() -> None:
+    def older(calibration: float) -> dict[str, float]:
+        return {k: v for k, v in rep(calibration=calibration).items() if k != TOGETHER}
+    assert not host_rule.is_disturbed(older(BEST), BEST)
+    assert host_rule.is_disturbed(older(2 * BEST), BEST)
+
+
 @pytest.mark.parametrize("switches, wall, disturbed", [
     (SWITCHES_PER_SECOND - 1, 1.0, False),
     (SWITCHES_PER_SECOND, 1.0, False),  # at the rate: not above it

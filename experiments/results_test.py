@@ -15,7 +15,7 @@ import pytest
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
-from host_rule import PROBE_COUNTERS  # noqa: E402
+from host_rule import PROBE_COUNTERS, TOGETHER  # noqa: E402
 from results_check import check_results  # noqa: E402
 from spec import load_experiment  # noqa: E402
 
@@ -66,7 +66,7 @@ def test_benchmark_results_follow_the_schema(exp) -> None:
     assert all(v == 1 for v in indices.values())
     assert all(b["run_type"] == "iteration" for b in data["benchmarks"]), "no aggregates of a process"
     for b in runs:  # the host probe's counters, which the rule of disturbed repetitions reads
-        assert all(k in b for k in PROBE_COUNTERS), b["name"]
+        assert all(k in b for k in (*PROBE_COUNTERS, TOGETHER)), b["name"]
 
 
 SECONDS = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}

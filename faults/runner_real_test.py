@@ -17,7 +17,7 @@ from faults import sandbox
 from faults.lab import PREVIOUS, REPO, RUN_PY, refused
 
 sys.path.insert(0, str(REPO / "experiments"))
-from host_rule import PROBE_COUNTERS  # noqa: E402
+from host_rule import PROBE_COUNTERS, TOGETHER  # noqa: E402
 from results_check import check_results  # noqa: E402
 from spec import load_experiment  # noqa: E402
 
@@ -80,7 +80,7 @@ def test_a_real_quick_experiment_runs_end_to_end(tmp_path: Path, name: str) -> N
     data = json.loads(written.read_text())
     assert len({e["bvhlab_process"] for e in data["benchmarks"]}) >= exp.profiles["quick"].processes
     if exp.kind == "benchmark":  # the host probe's counters, which tell a disturbed repetition
-        assert all(k in e for e in data["benchmarks"] for k in PROBE_COUNTERS)
+        assert all(k in e for e in data["benchmarks"] for k in (*PROBE_COUNTERS, TOGETHER))
 
 
 @pytest.mark.parametrize("name", sorted(CASES))

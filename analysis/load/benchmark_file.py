@@ -151,7 +151,8 @@ def disturbed_flags(df: pd.DataFrame, counted: pd.Series) -> pd.Series:
     rule = runner_module("host_rule")
     if not all(c in df.columns for c in rule.PROBE_COUNTERS):
         return pd.Series(False, index=df.index)
-    probes = df[list(rule.PROBE_COUNTERS)].to_dict("records")
+    counters = list(rule.PROBE_COUNTERS) + ([rule.TOGETHER] if rule.TOGETHER in df.columns else [])
+    probes = df[counters].to_dict("records")
     best = rule.best_calibration([r for r, k in zip(probes, counted) if k])
     return pd.Series(rule.disturbed(probes, best), index=df.index)
 

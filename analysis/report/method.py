@@ -88,7 +88,9 @@ def method(inp: Inputs) -> Part:
         "falls on different experiments. Around every repetition the binary times a fixed "
         "calibration kernel and reads its CPUs' steal and idle time and its involuntary "
         f"context switches (`cpp/bench/host_probe.h`); {host_rule().RULE_TEXT}. The table "
-        "gives, per experiment, what that left out and the spread of what counts:", "",
+        "gives, per experiment, what that left out, the spread of what counts and the greatest "
+        "ratio of the multiply-add kernel on all a process's CPUs at once to each alone (about "
+        "1 while each vCPU has a core of its own):", "",
         part.table(host_table.NAME, host_table.markdown(host_table.table(inp.ours.files))),
     ]
     if lib == "debug":

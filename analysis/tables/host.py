@@ -4,8 +4,8 @@ repetitions left out as disturbed, the spread of the repetitions that count (the
 its benchmarks of their coefficient of variation, within a process and between the processes'
 medians), the host speed index (the branch-predictor calibration, experiments/host_rule.py)
 at its best and at its median, and the greatest ratio of the multiply-add kernel on all the
-process's CPUs at once to each alone (1 for one CPU; about 2 where the host ran them on one
-core)."""
+process's CPUs at once to each alone (1 for one CPU, about 1 while each vCPU has a core of its
+own, more where they slowed each other)."""
 from __future__ import annotations
 
 from collections.abc import Mapping
@@ -43,7 +43,7 @@ def row(loaded: Loaded) -> dict:
     within, between = spreads(loaded.frame)
     rule = runner_module("host_rule")
     probe = rule.CALIBRATION
-    has_probe = probe in kept.columns
+    has_probe = all(c in kept.columns for c in rule.PROBE_COUNTERS)
     has_together = rule.TOGETHER in kept.columns
     return {"experiment": loaded.experiment,
             "processes": sum(p["status"] == "kept" for p in processes),

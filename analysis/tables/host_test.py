@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import pandas as pd
 
 from analysis.conftest import QUICK
@@ -41,7 +42,10 @@ def test_a_file_without_the_probe_says_so():
 
 def test_the_greatest_ratio_of_the_cpus_at_once_to_alone_is_shown():
     loaded = load_file(QUICK / "threads.json")
+    ratio = loaded.host.columns.get_loc("host_calibration_together_ratio")
+    loaded.host.iloc[:, ratio] = 1.0
+    kept = np.flatnonzero(loaded.host["left_out"].to_numpy() != "replaced")
+    loaded.host.iloc[kept[3], ratio] = 1.87
     row = host.row(loaded)
-    kept = loaded.host[loaded.host["left_out"] != "replaced"]
-    assert row["together_greatest"] == kept["host_calibration_together_ratio"].max()
-    assert f"| {row['together_greatest']:.2f} |" in host.markdown(pd.DataFrame([row]))
+    assert row["together_greatest"] == 1.87
+    assert "| 1.87 |" in host.markdown(pd.DataFrame([row]))

@@ -117,13 +117,15 @@ std::vector<std::uint8_t> branch_bits() {
   return sum;
 }
 
-/* 64 multiply-add lanes, eight vectors of eight or more of fewer: more independent chains than
-   the core's multiply-add latency times its units, so that the core's throughput bounds them,
-   the part of a core that a busy sibling takes. About 5 ms, one run: longer than a scheduler's
-   slice, so that vCPUs run in turns on one core slow it too (the least of short runs would be
-   of runs that had the core to themselves). */
-constexpr int kMultiplyAddLanes = 64;
-constexpr std::size_t kMultiplyAddSteps = 5000000;
+/* 128 lanes of a multiply then an add (the build does not contract them into one): sixteen
+   vectors of eight on AVX-512, more of fewer elsewhere, so many independent chains that the
+   core's multiply and add units bound them, not the chain's latency (here 128 lanes take the
+   same time a lane as 256, while 64 take half as long again: latency-bound). A busy sibling
+   takes those units. About 4.5 ms, one run: longer than a scheduler's slice, so that vCPUs run
+   in turns on one core slow it too (the least of short runs would be of runs that had the core
+   to themselves). */
+constexpr int kMultiplyAddLanes = 128;
+constexpr std::size_t kMultiplyAddSteps = 2000000;
 
 [[gnu::noinline]] double multiply_adds() {
   double lanes[kMultiplyAddLanes];
@@ -181,32 +183,41 @@ double together_ratio() {
   if (cpus.size() <= 1) return 1.0;
   const auto kernel = [] { benchmark::DoNotOptimize(multiply_adds()); };
   std::vector<double> alone(cpus.size(), 0.0), together(cpus.size(), 0.0);
+  // Where the kernel refuses a pin a thread runs where it is put: a blunter ratio, not none.
   try {
     for (std::size_t i = 0; i < cpus.size(); ++i) {
-      // Where the kernel refuses a pin the thread runs where it is put: a blunter ratio, not none.
       std::thread([&] {
         pin_to_cpu(cpus[i]);
         alone[i] = nanoseconds_of(kernel);
       }).join();
     }
-    std::barrier start_together(std::ptrdiff_t(cpus.size()));
-    std::vector<std::jthread> threads;
-    try {
-      for (std::size_t i = 0; i < cpus.size(); ++i) {
-        threads.emplace_back([&, i] {
-          pin_to_cpu(cpus[i]);
-          start_together.arrive_and_wait();
-          together[i] = nanoseconds_of(kernel);
-        });
-      }
-    } catch (const std::system_error&) {
-      // The threads started wait for those that are not: arrive for them, then report none.
-      for (std::size_t i = threads.size(); i < cpus.size(); ++i) start_together.arrive_and_drop();
-      return 1.0;
-    }
-  } catch (const std::system_error&) {
-    return 1.0;  // no thread to spare: nothing measured, no sign of sharing
+  } catch (...) {
+    return 0.0;
   }
+  // Each thread's time runs from the moment all are released, not from when it first runs: a
+  // thread that waits for the other's turn to end is timed waiting.
+  std::chrono::steady_clock::time_point released;
+  std::barrier start_together(std::ptrdiff_t(cpus.size()),
+                              [&]() noexcept { released = std::chrono::steady_clock::now(); });
+  std::vector<std::jthread> threads;
+  try {
+    threads.reserve(cpus.size());
+    for (std::size_t i = 0; i < cpus.size(); ++i) {
+      threads.emplace_back([&, i] {
+        pin_to_cpu(cpus[i]);
+        start_together.arrive_and_wait();
+        kernel();
+        together[i] =
+            std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - released)
+                .count();
+      });
+    }
+  } catch (...) {
+    // The threads started wait for those that are not: arrive for them, and they end.
+    for (std::size_t i = threads.size(); i < cpus.size(); ++i) start_together.arrive_and_drop();
+    return 0.0;
+  }
+  threads.clear();  // joined
   double ratio = 0.0;
   for (std::size_t i = 0; i < cpus.size(); ++i) ratio = std::max(ratio, together[i] / alone[i]);
   return ratio;

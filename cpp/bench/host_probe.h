@@ -26,16 +26,16 @@ struct HostSample {
 };
 HostSample sample_host();
 
-/* Nanoseconds of the calibration kernel, a few milliseconds in all: a fixed dependent
-   arithmetic chain (the core's speed); a pointer chase through the same 20,000 cache lines of a
-   4 MiB ring, brought into the caches first, the least of three (the shared cache's speed); one
-   through 4,000 lines of a 64 MiB ring not read for long (the memory's latency); and a loop
-   whose branch follows the same 16 Ki random bits four times, after three untimed runs the least
-   of five (the branch predictor's: it learns the bits to under half a nanosecond a branch, and in
-   this VM's slow spells, which slow a trace by half, it takes twice as long: the index that
-   follows them). The branch loop runs on every CPU the process may use, the greatest kept: the
-   host can slow one vCPU and not the other, and a repetition on two threads is as slow as the
-   slower. And the ratio together_ratio() returns. */
+/* Nanoseconds of the calibration kernel, a few milliseconds in all on one CPU, about 15 ms on two
+   (together_ratio()): a fixed dependent arithmetic chain (the core's speed); a pointer chase
+   through the same 20,000 cache lines of a 4 MiB ring, brought into the caches first, the least of
+   three (the shared cache's speed); one through 4,000 lines of a 64 MiB ring not read for long
+   (the memory's latency); and a loop whose branch follows the same 16 Ki random bits four times,
+   after three untimed runs the least of five (the branch predictor's: it learns the bits to under
+   half a nanosecond a branch, and in this VM's slow spells, which slow a trace by half, it takes
+   twice as long: the index that follows them). The branch loop runs on every CPU the process may
+   use, the greatest kept: the host can slow one vCPU and not the other, and a repetition on two
+   threads is as slow as the slower. And the ratio together_ratio() returns. */
 struct Calibration {
   double compute_ns, cache_ns, memory_ns, branch_ns, together_ratio;
 };
@@ -49,12 +49,14 @@ struct BranchCalibration {
 };
 std::vector<BranchCalibration> branch_calibrations();
 
-/* How much the CPUs this process may use slow each other: a kernel of independent multiply-adds
-   (bound by the core's throughput, not its latency), about 5 ms, timed on every CPU at once over
-   its time on each alone; the greatest ratio over the CPUs, and 1 on one CPU. About 1 where each
-   vCPU has a core of its own; near 2 where the host runs both on one core, as SMT siblings or in
-   turns, which halves a two-thread repetition's speedup while each vCPU alone, and so every
-   calibration on one CPU at a time, runs at full speed. */
+/* How much the CPUs this process may use slow each other: a kernel of independent multiplies and
+   adds (bound by the core's throughput, not its latency), about 4.5 ms, timed on every CPU at
+   once over its time on each alone; the greatest ratio over the CPUs, 1 on one CPU, and 0 where
+   no thread could be started (nothing measured). About 1 where each vCPU has a core of its own.
+   Where the host runs both on one core, each vCPU alone (and so every calibration on one CPU at
+   a time) runs at full speed and both at once slower: two threads taking turns on one vCPU make
+   it 1.4-2.0 here; a busy SMT sibling is expected to raise it too, as it shares the units the
+   kernel is bound by. */
 double together_ratio();
 
 /* The CPUs this process may run on (its affinity mask). */

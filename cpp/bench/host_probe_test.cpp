@@ -91,7 +91,7 @@ TEST(HostProbe, CalibrationTimesEachPartOfTheKernel) {
   EXPECT_GT(c.branch_ns, 6e3);
 }
 
-TEST(HostProbe, TogetherRatioComparesEveryAllowedCpuAtOnceWithEachAlone) {
+TEST(HostProbe, TogetherRatioIsMeasuredOnSeveralCpusAndOneOnOne) {
   const double ratio = together_ratio();
   EXPECT_TRUE(std::isfinite(ratio));
   EXPECT_GT(ratio, 0.0);

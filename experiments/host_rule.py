@@ -15,14 +15,16 @@ runs at full speed, both at once slower. One process of threads at 10^6 ran ever
 as if so (sah_hybrid 157-161 ms against 95-106 in the seven processes around it, its one-thread
 lines and every calibration as in the others). So a kernel of independent multiplies and adds,
 bound by the core's throughput, about 4.5 ms, is timed on every CPU at once (each from the moment
-all are released) and on each alone; the lesser of its ratios just before and just after a
-repetition is kept, as a thread that wakes while both CPUs run the kernel raises one. It was
-0.74-1.04 in quick runs of threads and secondary (168 repetitions); two threads taking turns on
-one vCPU made it 1.90-2.07 (20 samples); a busy SMT sibling, which shares the units the kernel is
-bound by, is expected to raise it too, not yet seen here. It judges a process's one-thread lines
-as well as its two-thread ones: a speedup compares the two within a process. Another process on
-the same CPU shows in the involuntary context switches; a hypervisor that takes the CPU away, in
-the steal time. A repetition is disturbed when any of these says so.
+all are released) and on each alone, once each; the lesser of its ratios just before and just
+after a repetition is kept, as a thread that wakes while both CPUs run the kernel raises one (an
+alone run slowed so lowers one: 0.74 at the least). It was 0.74-1.04 in quick runs of threads and
+secondary (168 repetitions); two threads taking turns on one vCPU made it 1.90-2.07 (20 samples);
+a busy SMT sibling, which shares the units the kernel is bound by, is expected to raise it too,
+not yet seen here. 0 is a ratio not measured (no thread could be started), and files measured
+before the ratio was recorded lack it: neither is judged by it. It judges a process's one-thread
+lines as well as its two-thread ones: a speedup compares the two within a process. Another process
+on the same CPU shows in the involuntary context switches; a hypervisor that takes the CPU away,
+in the steal time. A repetition is disturbed when any of these says so.
 """
 from __future__ import annotations
 
@@ -36,7 +38,7 @@ WALL = "host_wall_s"
 PROBE_COUNTERS = ("host_started_s", WALL, "host_calibration_compute_ns",
                   "host_calibration_cache_ns", "host_calibration_memory_ns", CALIBRATION, STEAL,
                   "host_idle_s", SWITCHES)  # what a repetition needs to be judged
-# Judged where recorded: files measured before it was are judged by the rest of the rule.
+# Judged where recorded and measured (not 0); the rest of the rule judges the repetition anyway.
 TOGETHER = "host_calibration_together_ratio"
 
 CALIBRATION_MARGIN = 1.5  # disturbed above 1.5 times the run's best calibration
@@ -51,7 +53,8 @@ RULE_TEXT = (f"a repetition is disturbed when the branch-predictor calibration j
              f"just after it, on any CPU its process is pinned to, took more than "
              f"{CALIBRATION_MARGIN:g} times the run's best (its {BEST_QUANTILE:.0%} quantile), or "
              f"a kernel of multiplies and adds on all those CPUs at once took more than "
-             f"{TOGETHER_MARGIN:g} times as long as on each alone both before and after it, or it "
+             f"{TOGETHER_MARGIN:g} times as long as on each alone both before and after it (where "
+             f"the results record it), or it "
              f"saw more than {SWITCHES_PER_SECOND:g} involuntary context switches a second "
              f"(and at least {MIN_SWITCHES}), or steal time above {STEAL_SHARE:.0%} of it; a "
              f"process with more than {REPLACE_SHARE:.0%} of its repetitions disturbed is run "

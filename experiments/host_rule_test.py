@@ -54,6 +54,7 @@ def test_a_slow_calibration_after_it_disturbed_it(calibration: float, disturbed:
 
 
 @pytest.mark.parametrize("together, disturbed", [
+    (0.0, False),  # not measured: no thread could be started
     (1.0, False),
     (TOGETHER_MARGIN, False),  # at the margin: not above it
     (TOGETHER_MARGIN + 0.01, True),

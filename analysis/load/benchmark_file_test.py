@@ -199,6 +199,22 @@ def test_a_disturbed_repetition_and_a_replaced_process_are_left_out_but_kept_in_
     assert (loaded.host["left_out"] == "replaced").sum() == 6
 
 
+@pytest.mark.parametrize("ratio, left_out", [(1.3, 2), (1.0, 0), (None, 0)])
+def test_cpus_that_slowed_each_other_leave_a_repetition_out_where_the_file_records_it(
+        tmp_path, ratio, left_out):
+    """A ratio of the CPUs together to alone above the rule's margin (1.25) disturbs its
+    repetitions, one of each benchmark; a file without the counter is judged by the rest."""
+    p = _two_processes(tmp_path)
+    data = json.loads(p.read_text())
+    for e in data["benchmarks"]:
+        if ratio is None:
+            del e["host_calibration_together_ratio"]
+        elif (e["bvhlab_process"], e["repetition_index"]) == (1, 2):
+            e["host_calibration_together_ratio"] = ratio
+    _write(p, json.dumps(data))
+    assert (load_file(p).host["left_out"] == "disturbed").sum() == left_out
+
+
 def test_a_repetition_of_an_unlisted_process_is_refused(tmp_path):
     p = _two_processes(tmp_path)
     data = json.loads(p.read_text())

@@ -89,8 +89,8 @@ def method(inp: Inputs) -> Part:
         "calibration kernel and reads its CPUs' steal and idle time and its involuntary "
         f"context switches (`cpp/bench/host_probe.h`); {host_rule().RULE_TEXT}. The table "
         "gives, per experiment, what that left out, the spread of what counts and the greatest "
-        "ratio of the multiply-add kernel on all a process's CPUs at once to each alone (about "
-        "1 while each vCPU has a core of its own):", "",
+        "ratio of the kernel of multiplies and adds on all a process's CPUs at once to each "
+        "alone (0.74-1.04 in quick runs here; – where the results do not record it):", "",
         part.table(host_table.NAME, host_table.markdown(host_table.table(inp.ours.files))),
     ]
     if lib == "debug":

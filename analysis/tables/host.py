@@ -3,9 +3,9 @@ its processes (and how many ran again because the host disturbed them), the shar
 repetitions left out as disturbed, the spread of the repetitions that count (the median over
 its benchmarks of their coefficient of variation, within a process and between the processes'
 medians), the host speed index (the branch-predictor calibration, experiments/host_rule.py)
-at its best and at its median, and the greatest ratio of the multiply-add kernel on all the
-process's CPUs at once to each alone (1 for one CPU, about 1 while each vCPU has a core of its
-own, more where they slowed each other)."""
+at its best and at its median, and the greatest ratio of the kernel of multiplies and adds on
+all the process's CPUs at once to each alone (1 for one CPU; 0.74-1.04 in quick runs here, more
+where the CPUs slowed each other), of the ratios measured."""
 from __future__ import annotations
 
 from collections.abc import Mapping
@@ -36,6 +36,12 @@ def spreads(rows: pd.DataFrame) -> tuple[float, float]:
     return med(within), med(between)
 
 
+def _greatest_measured(ratios: pd.Series) -> float:
+    """The greatest ratio measured (0 is none, NaN a file without it); NaN when none was."""
+    measured = ratios[ratios > 0]
+    return float(measured.max()) if len(measured) else float("nan")
+
+
 def row(loaded: Loaded) -> dict:
     host = loaded.host
     kept = host[host["left_out"] != "replaced"]
@@ -53,7 +59,8 @@ def row(loaded: Loaded) -> dict:
             "cv_within": within, "cv_between": between,
             "calibration_best_ns": float(kept[probe].quantile(0.1)) if has_probe else float("nan"),
             "calibration_median_ns": float(kept[probe].median()) if has_probe else float("nan"),
-            "together_greatest": float(kept[rule.TOGETHER].max()) if has_together else float("nan")}
+            "together_greatest": _greatest_measured(kept[rule.TOGETHER]) if has_together
+            else float("nan")}
 
 
 def table(files: Mapping[str, Loaded]) -> pd.DataFrame:

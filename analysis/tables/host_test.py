@@ -49,3 +49,10 @@ def test_the_greatest_ratio_of_the_cpus_at_once_to_alone_is_shown():
     row = host.row(loaded)
     assert row["together_greatest"] == 1.87
     assert "| 1.87 |" in host.markdown(pd.DataFrame([row]))
+    # A replaced process's ratio is not shown, nor a ratio not measured (0).
+    loaded.host.iloc[kept[0], loaded.host.columns.get_loc("left_out")] = "replaced"
+    loaded.host.iloc[kept[0], ratio] = 3.0
+    assert host.row(loaded)["together_greatest"] == 1.87
+    loaded.host.iloc[:, ratio] = 0.0
+    assert math.isnan(host.row(loaded)["together_greatest"])
+    assert host.markdown(pd.DataFrame([host.row(loaded)])).rstrip().endswith("| – |")

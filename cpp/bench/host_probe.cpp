@@ -117,10 +117,10 @@ std::vector<std::uint8_t> branch_bits() {
   return sum;
 }
 
-/* 128 lanes of a multiply then an add (the build does not contract them into one): sixteen
-   vectors of eight on AVX-512, more of fewer elsewhere, so many independent chains that the
-   core's multiply and add units bound them, not the chain's latency (here 128 lanes take the
-   same time a lane as 256, while 64 take half as long again: latency-bound). A busy sibling
+/* 128 lanes of a multiply then an add (-ffp-contract=off, cpp/CMakeLists.txt, keeps them two),
+   so many independent chains that the core's multiply and add units bound them, not the
+   chain's latency: as compiled here, with AVX-512, 128 lanes take the same time a lane as 256,
+   while 64 take half as long again (latency-bound). A busy sibling
    takes those units. About 4.5 ms, one run: longer than a scheduler's slice, so that vCPUs run
    in turns on one core slow it too (the least of short runs would be of runs that had the core
    to themselves). */
@@ -180,7 +180,8 @@ Calibration run_calibration() {
 
 double together_ratio() {
   const std::vector<int> cpus = allowed_cpus();
-  if (cpus.size() <= 1) return 1.0;
+  if (cpus.empty()) return 0.0;  // the mask unread: nothing measured
+  if (cpus.size() == 1) return 1.0;
   const auto kernel = [] { benchmark::DoNotOptimize(multiply_adds()); };
   std::vector<double> alone(cpus.size(), 0.0), together(cpus.size(), 0.0);
   // Where the kernel refuses a pin a thread runs where it is put: a blunter ratio, not none.

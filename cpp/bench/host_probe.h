@@ -52,11 +52,11 @@ std::vector<BranchCalibration> branch_calibrations();
 /* How much the CPUs this process may use slow each other: a kernel of independent multiplies and
    adds (bound by the core's throughput, not its latency), about 4.5 ms, timed on every CPU at
    once over its time on each alone; the greatest ratio over the CPUs, 1 on one CPU, and 0 where
-   no thread could be started (nothing measured). About 1 where each vCPU has a core of its own.
-   Where the host runs both on one core, each vCPU alone (and so every calibration on one CPU at
-   a time) runs at full speed and both at once slower: two threads taking turns on one vCPU make
-   it 1.4-2.0 here; a busy SMT sibling is expected to raise it too, as it shares the units the
-   kernel is bound by. */
+   a thread could not be started or the affinity mask not read (nothing measured). Quick runs
+   here give 0.74-1.04. Where the host runs both vCPUs on one core, each alone (and so every
+   calibration on one CPU at a time) runs at full speed and both at once slower: two threads
+   taking turns on one vCPU make it 1.90-2.07 here; a busy SMT sibling is expected to raise it
+   too, as it shares the units the kernel is bound by. */
 double together_ratio();
 
 /* The CPUs this process may run on (its affinity mask). */

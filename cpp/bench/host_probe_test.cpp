@@ -89,18 +89,25 @@ TEST(HostProbe, CalibrationTimesEachPartOfTheKernel) {
   EXPECT_GT(c.memory_ns, 400.0);
   // 65,536 branches, each a compare and a jump: at least a cycle each.
   EXPECT_GT(c.branch_ns, 6e3);
+  EXPECT_TRUE(std::isfinite(c.together_ratio));
+  EXPECT_GT(c.together_ratio, 0.0);
 }
 
-TEST(HostProbe, TogetherRatioIsMeasuredOnSeveralCpusAndOneOnOne) {
-  const double ratio = together_ratio();
-  EXPECT_TRUE(std::isfinite(ratio));
-  EXPECT_GT(ratio, 0.0);
+TEST(HostProbe, TogetherRatioIsOneOnOneCpu) {
   cpu_set_t saved;
   ASSERT_EQ(sched_getaffinity(0, sizeof saved, &saved), 0);
   ASSERT_TRUE(pin_to_cpu(allowed_cpus().back()));
-  const double alone = together_ratio();
+  const double on_one_cpu = together_ratio();
   ASSERT_EQ(sched_setaffinity(0, sizeof saved, &saved), 0);
-  EXPECT_EQ(alone, 1.0);  // one CPU has nothing to share
+  EXPECT_EQ(on_one_cpu, 1.0);  // nothing to share
+}
+
+TEST(HostProbe, TogetherRatioIsMeasuredOnSeveralCpus) {
+  if (allowed_cpus().size() < 2) GTEST_SKIP() << "one CPU allowed";
+  const double ratio = together_ratio();
+  EXPECT_TRUE(std::isfinite(ratio));
+  EXPECT_GT(ratio, 0.0);  // 0 would be nothing measured
+  EXPECT_NE(ratio, 1.0);  // 1 exactly is the one-CPU answer, not a ratio of two timings
 }
 
 TEST(HostProbe, BranchCalibrationRunsOnEveryAllowedCpu) {

@@ -17,10 +17,11 @@ lines and every calibration as in the others). So a kernel of independent multip
 bound by the core's throughput, about 4.5 ms, is timed on every CPU at once (each from the moment
 all are released) and on each alone, once each; the lesser of its ratios just before and just
 after a repetition is kept, as a thread that wakes while both CPUs run the kernel raises one (an
-alone run slowed so lowers one: 0.74 at the least). It was 0.74-1.04 in quick runs of threads and
-secondary (168 repetitions); two threads taking turns on one vCPU made it 1.90-2.07 (20 samples);
-a busy SMT sibling, which shares the units the kernel is bound by, is expected to raise it too,
-not yet seen here. 0 is a ratio not measured (no thread could be started), and files measured
+alone run slowed so lowers one). It was 0.74-1.04 in quick runs of threads and secondary (168
+repetitions) and 0.72-1.19 in the two full runs of each (1,376 repetitions, 1.00 at the median);
+two threads taking turns on one vCPU made it 1.90-2.07 (20 samples); a busy SMT sibling, which
+shares the units the kernel is bound by, is expected to raise it too, not yet seen here. 0 is a
+ratio not measured (no thread could be started, or the affinity mask not read), and files measured
 before the ratio was recorded lack it: neither is judged by it. It judges a process's one-thread
 lines as well as its two-thread ones: a speedup compares the two within a process. Another process
 on the same CPU shows in the involuntary context switches; a hypervisor that takes the CPU away,
@@ -43,7 +44,7 @@ TOGETHER = "host_calibration_together_ratio"
 
 CALIBRATION_MARGIN = 1.5  # disturbed above 1.5 times the run's best calibration
 BEST_QUANTILE = 0.10  # the run's best: its 10th percentile, not one lucky minimum
-TOGETHER_MARGIN = 1.25  # above this the CPUs slowed each other; here noise stays under 1.05
+TOGETHER_MARGIN = 1.25  # above this the CPUs slowed each other; full runs here: at most 1.19
 SWITCHES_PER_SECOND = 50.0  # undisturbed runs here see 0 to 10 a second; a CPU shared, 100 or more
 MIN_SWITCHES = 10  # a two-thread repetition of 30 ms can see 7 with nothing else running
 STEAL_SHARE = 0.01
@@ -53,8 +54,8 @@ RULE_TEXT = (f"a repetition is disturbed when the branch-predictor calibration j
              f"just after it, on any CPU its process is pinned to, took more than "
              f"{CALIBRATION_MARGIN:g} times the run's best (its {BEST_QUANTILE:.0%} quantile), or "
              f"a kernel of multiplies and adds on all those CPUs at once took more than "
-             f"{TOGETHER_MARGIN:g} times as long as on each alone both before and after it (where "
-             f"the results record it), or it "
+             f"{TOGETHER_MARGIN:g} times as long as on each alone both before and after it (or on "
+             f"the one side measured, where the results record it), or it "
              f"saw more than {SWITCHES_PER_SECOND:g} involuntary context switches a second "
              f"(and at least {MIN_SWITCHES}), or steal time above {STEAL_SHARE:.0%} of it; a "
              f"process with more than {REPLACE_SHARE:.0%} of its repetitions disturbed is run "

@@ -1,4 +1,4 @@
-"""The rule of disturbed repetitions: numpy's quantile without numpy, and each of its four causes
+"""The rule of disturbed repetitions: numpy's quantile without numpy, and each of its five causes
 at its threshold and on either side of it."""
 from __future__ import annotations
 
@@ -54,7 +54,7 @@ def test_a_slow_calibration_after_it_disturbed_it(calibration: float, disturbed:
 
 
 @pytest.mark.parametrize("together, disturbed", [
-    (0.0, False),  # not measured: no thread could be started
+    (0.0, False),  # not measured: no thread started, or the affinity mask not read
     (1.0, False),
     (TOGETHER_MARGIN, False),  # at the margin: not above it
     (TOGETHER_MARGIN + 0.01, True),

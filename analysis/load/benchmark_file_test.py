@@ -199,12 +199,13 @@ def test_a_disturbed_repetition_and_a_replaced_process_are_left_out_but_kept_in_
     assert (loaded.host["left_out"] == "replaced").sum() == 6
 
 
-@pytest.mark.parametrize("ratio, left_out", [(1.3, 2), (1.0, 0), (None, 0)])
+@pytest.mark.parametrize("ratio, slow, left_out", [(1.3, None, 2), (1.0, None, 0), (None, None, 0),
+                                                   (None, (1, 2), 2)])
 def test_cpus_that_slowed_each_other_leave_a_repetition_out_where_the_file_records_it(
-        tmp_path, ratio, left_out):
+        tmp_path, ratio, slow, left_out):
     """A ratio of the CPUs together to alone above the rule's margin (1.25) disturbs its
     repetitions, one of each benchmark; a file without the counter is judged by the rest."""
-    p = _two_processes(tmp_path)
+    p = _two_processes(tmp_path, slow=slow)
     data = json.loads(p.read_text())
     for e in data["benchmarks"]:
         if ratio is None:

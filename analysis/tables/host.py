@@ -37,7 +37,7 @@ def spreads(rows: pd.DataFrame) -> tuple[float, float]:
 
 
 def _greatest_measured(ratios: pd.Series) -> float:
-    """The greatest ratio measured (0 is none, NaN a file without it); NaN when none was."""
+    """The greatest ratio measured (0 is none, NaN a repetition without it); NaN when none was."""
     measured = ratios[ratios > 0]
     return float(measured.max()) if len(measured) else float("nan")
 

@@ -224,6 +224,12 @@ double together_ratio() {
   return ratio;
 }
 
+double lesser_measured_ratio(double a, double b) {
+  if (a == 0) return b;
+  if (b == 0) return a;
+  return std::min(a, b);
+}
+
 std::vector<BranchCalibration> branch_calibrations() {
   static const std::vector<std::uint8_t> bits = branch_bits();
   // The predictor relearns the bits over a few runs, whatever the benchmark taught it: those

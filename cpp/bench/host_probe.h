@@ -58,6 +58,8 @@ std::vector<BranchCalibration> branch_calibrations();
    taking turns on one vCPU make it 1.90-2.07 here; a busy SMT sibling is expected to raise it
    too, as it shares the units the kernel is bound by. */
 double together_ratio();
+/* The lesser of two such ratios, of those measured: a side not measured (0) gives way. */
+double lesser_measured_ratio(double a, double b);
 
 /* The CPUs this process may run on (its affinity mask). */
 std::vector<int> allowed_cpus();

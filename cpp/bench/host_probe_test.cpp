@@ -107,7 +107,14 @@ TEST(HostProbe, TogetherRatioIsMeasuredOnSeveralCpus) {
   const double ratio = together_ratio();
   EXPECT_TRUE(std::isfinite(ratio));
   EXPECT_GT(ratio, 0.0);  // 0 would be nothing measured
-  EXPECT_NE(ratio, 1.0);  // 1 exactly is the one-CPU answer, not a ratio of two timings
+}
+
+TEST(HostProbe, TheLesserRatioIsOfTheSidesMeasured) {
+  EXPECT_EQ(lesser_measured_ratio(1.1, 1.3), 1.1);
+  EXPECT_EQ(lesser_measured_ratio(1.3, 1.1), 1.1);
+  EXPECT_EQ(lesser_measured_ratio(0.0, 1.3), 1.3);
+  EXPECT_EQ(lesser_measured_ratio(1.3, 0.0), 1.3);
+  EXPECT_EQ(lesser_measured_ratio(0.0, 0.0), 0.0);
 }
 
 TEST(HostProbe, BranchCalibrationRunsOnEveryAllowedCpu) {

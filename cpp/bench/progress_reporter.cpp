@@ -59,18 +59,12 @@ double seconds_since_start() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - process_start).count();
 }
 
-/* The lesser of two ratios, of those measured (0: not measured). */
-double lesser_measured(double a, double b) {
-  if (a == 0) return b;
-  if (b == 0) return a;
-  return std::min(a, b);
-}
-
 /* The host's part in the repetition that just ended, as counters of its own (names starting
    host_), after its timed loop: they cost the measurement nothing. A calibration is the lesser
    of the runs just before and just after the repetition (high only when the host was slow on
    both sides of it, not for a spike of a millisecond in one; the CPUs' ratio together to alone
-   too, since any thread that wakes while both CPUs run the kernel raises it), except the branch
+   too, since any thread that wakes while both CPUs run the kernel raises it, or the one side
+   measured), except the branch
    predictor's, the index of the host's slow spells: the greater, since a spell of a few seconds
    that began or ended during the repetition slowed it. */
 void record_host(benchmark::State& state, double started, const HostSample& before,
@@ -89,7 +83,7 @@ void record_host(benchmark::State& state, double started, const HostSample& befo
   state.counters["host_calibration_branch_ns"] =
       std::max(before_calibration.branch_ns, after_calibration.branch_ns);
   state.counters["host_calibration_together_ratio"] =
-      lesser_measured(before_calibration.together_ratio, after_calibration.together_ratio);
+      lesser_measured_ratio(before_calibration.together_ratio, after_calibration.together_ratio);
   state.counters["host_steal_s"] = after.steal_seconds - before.steal_seconds;
   state.counters["host_idle_s"] = after.idle_seconds - before.idle_seconds;
   state.counters["host_involuntary_switches"] =

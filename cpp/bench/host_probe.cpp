@@ -117,13 +117,12 @@ std::vector<std::uint8_t> branch_bits() {
   return sum;
 }
 
-/* 128 lanes of a multiply then an add (-ffp-contract=off, cpp/CMakeLists.txt, keeps them two),
-   so many independent chains that the core's multiply and add units bound them, not the
-   chain's latency: as compiled here, with AVX-512, 128 lanes take the same time a lane as 256,
-   while 64 take half as long again (latency-bound). A busy sibling
-   takes those units. About 4.5 ms, one run: longer than a scheduler's slice, so that vCPUs run
-   in turns on one core slow it too (the least of short runs would be of runs that had the core
-   to themselves). */
+/* 128 lanes of a multiply then an add (-ffp-contract=off, cpp/CMakeLists.txt, keeps them two), so
+   many independent chains that the core's multiply and add units bound them, not the chain's
+   latency: as compiled here, with AVX-512, 128 lanes take the same time a lane as 256, while 64
+   take half as long again (latency-bound). A busy sibling takes those units. About 4.5 ms, one
+   run: longer than a scheduler's slice, so that vCPUs run in turns on one core slow it too (the
+   least of short runs would be of runs that had the core to themselves). */
 constexpr int kMultiplyAddLanes = 128;
 constexpr std::size_t kMultiplyAddSteps = 2000000;
 

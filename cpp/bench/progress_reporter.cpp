@@ -60,13 +60,12 @@ double seconds_since_start() {
 }
 
 /* The host's part in the repetition that just ended, as counters of its own (names starting
-   host_), after its timed loop: they cost the measurement nothing. A calibration is the lesser
-   of the runs just before and just after the repetition (high only when the host was slow on
-   both sides of it, not for a spike of a millisecond in one; the CPUs' ratio together to alone
-   too, since any thread that wakes while both CPUs run the kernel raises it, or the one side
-   measured), except the branch
-   predictor's, the index of the host's slow spells: the greater, since a spell of a few seconds
-   that began or ended during the repetition slowed it. */
+   host_), after its timed loop: they cost the measurement nothing. A calibration is the lesser of
+   the runs just before and just after the repetition (high only when the host was slow on both
+   sides of it, not for a spike of a millisecond in one; the CPUs' ratio together to alone too,
+   since any thread that wakes while both CPUs run the kernel raises it, or the one side measured),
+   except the branch predictor's, the index of the host's slow spells: the greater, since a spell
+   of a few seconds that began or ended during the repetition slowed it. */
 void record_host(benchmark::State& state, double started, const HostSample& before,
                  const Calibration& before_calibration) {
   const double wall = seconds_since_start() - started;

@@ -30,7 +30,7 @@ in the steal time. A repetition is disturbed when any of these says so.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Collection, Mapping, Sequence
 
 CALIBRATION = "host_calibration_branch_ns"
 SWITCHES = "host_involuntary_switches"
@@ -72,6 +72,16 @@ def quantile(values: Sequence[float], q: float) -> float:
     low = math.floor(at)
     high = min(low + 1, len(ordered) - 1)
     return ordered[low] + (ordered[high] - ordered[low]) * (at - low)
+
+
+def has_probe(names: Collection[str]) -> bool:
+    """Whether a repetition, or a frame by its columns, has what the rule needs to judge it."""
+    return all(c in names for c in PROBE_COUNTERS)
+
+
+def judged_counters(names: Collection[str]) -> list[str]:
+    """The counters of `names` the rule reads: the probe's, and the ratio where recorded."""
+    return [*PROBE_COUNTERS, *([TOGETHER] if TOGETHER in names else [])]
 
 
 def best_calibration(reps: Sequence[Mapping[str, float]]) -> float:

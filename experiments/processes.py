@@ -113,7 +113,7 @@ def parse_process(text: bytes | str, exp: Experiment, profile: str, where: str, 
 
 
 def probed(entries: Sequence[dict]) -> bool:
-    return bool(entries) and all(all(k in e for k in host_rule.PROBE_COUNTERS) for e in entries)
+    return bool(entries) and all(host_rule.has_probe(e) for e in entries)
 
 
 @dataclass

@@ -149,10 +149,9 @@ def disturbed_flags(df: pd.DataFrame, counted: pd.Series) -> pd.Series:
     """Whether the host disturbed each repetition (experiments/host_rule.py), the run's best
     calibration taken over the `counted` repetitions; all False without the probe."""
     rule = runner_module("host_rule")
-    if not all(c in df.columns for c in rule.PROBE_COUNTERS):
+    if not rule.has_probe(df.columns):
         return pd.Series(False, index=df.index)
-    counters = list(rule.PROBE_COUNTERS) + ([rule.TOGETHER] if rule.TOGETHER in df.columns else [])
-    probes = df[counters].to_dict("records")
+    probes = df[rule.judged_counters(df.columns)].to_dict("records")
     best = rule.best_calibration([r for r, k in zip(probes, counted) if k])
     return pd.Series(rule.disturbed(probes, best), index=df.index)
 

@@ -49,7 +49,7 @@ def row(loaded: Loaded) -> dict:
     within, between = spreads(loaded.frame)
     rule = runner_module("host_rule")
     probe = rule.CALIBRATION
-    has_probe = all(c in kept.columns for c in rule.PROBE_COUNTERS)
+    has_probe = rule.has_probe(kept.columns)
     has_together = rule.TOGETHER in kept.columns
     return {"experiment": loaded.experiment,
             "processes": sum(p["status"] == "kept" for p in processes),
